@@ -1,0 +1,7 @@
+file(GLOB _app_src CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+list(FILTER _app_src EXCLUDE REGEX "/main\\.cpp$")
+add_library(velarium_app STATIC ${_app_src})
+target_include_directories(velarium_app PUBLIC ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR}/generated)
+target_link_libraries(velarium_app PUBLIC velarium_coupling velarium_io CLI11::CLI11)
+add_executable(velarium main.cpp)
+target_link_libraries(velarium PRIVATE velarium_app)

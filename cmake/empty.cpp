@@ -1,0 +1,1 @@
+// Placeholder translation unit for a library that is header-only so far.

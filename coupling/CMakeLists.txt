@@ -1,0 +1,2 @@
+velarium_library(velarium_coupling coupling)
+target_link_libraries(velarium_coupling PUBLIC velarium_ibm velarium_lbm velarium_membrane velarium_io Eigen3::Eigen CGAL::CGAL)

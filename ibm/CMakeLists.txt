@@ -1,0 +1,2 @@
+velarium_library(velarium_ibm ibm)
+target_link_libraries(velarium_ibm PUBLIC velarium_lbm velarium_io)
