@@ -1,0 +1,8 @@
+#include "ibm/validation/validations.hpp"
+
+namespace velarium::ibm {
+
+// Each entry names a check that lives beside it in this folder.
+std::vector<io::Validation> validations() { return {}; }
+
+}  // namespace velarium::ibm
