@@ -1,0 +1,4 @@
+velarium_test(membrane_mesh_generators SOURCES test_generators.cpp test_disc_annulus.cpp
+  LIBS velarium_membrane velarium_test_main)
+velarium_test(membrane_mesh_gmsh SOURCES test_gmsh.cpp LIBS velarium_membrane velarium_test_main)
+velarium_test(membrane_mesh_planform SOURCES test_planform.cpp LIBS velarium_membrane velarium_test_main)
