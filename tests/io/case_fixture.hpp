@@ -45,7 +45,7 @@ inline Schema makeSchema() {
 inline std::filesystem::path freshFolder() {
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   auto dir = std::filesystem::current_path() / "io_case_tmp" /
-             (std::string(info->test_suite_name()) + "." + info->name() + "." + std::to_string(::getpid()));
+             (std::string(info->test_suite_name()) + "." + info->name());
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
