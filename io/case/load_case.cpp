@@ -89,6 +89,9 @@ Config load(const std::string& text, const std::string& label, const Schema& sch
 
 Config loadCase(const std::filesystem::path& file, const Schema& schema,
                 const std::vector<std::string>& overrides) {
+  std::error_code ec;
+  if (std::filesystem::is_directory(file, ec))
+    throw InputError(file.string() + ": is a folder; give the case file (a .yaml) inside it");
   std::ifstream in(file);
   if (!in) throw InputError(file.string() + ": cannot read the case file: " + std::strerror(errno));
   std::ostringstream text;
