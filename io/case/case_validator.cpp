@@ -73,6 +73,7 @@ void CaseValidator::fail(const Place& place, const std::string& shown, const std
 }
 
 std::shared_ptr<const ConfigTree> CaseValidator::validate(const YAML::Node& root, const Schema& schema) const {
+  root_ = &schema;
   Place top{"", "", label_};
   if (root.IsDefined() && !root.IsNull() && !root.IsMap())
     throw InputError(where("", root.Mark()) + ": a case file is a map of sections (fluid:, output:, ...), got " +
@@ -137,8 +138,11 @@ std::shared_ptr<ConfigTree> CaseValidator::section(const YAML::Node& node, const
       for (const auto& k : s->keys()) names.push_back(k->name());
     const std::string near = nearestName(name, names);
     std::string message = p.where + ": unknown key '" + p.path + "'";
+    const std::string other = near.empty() ? elsewhere(name) : "";
     if (!near.empty()) {
       message += " \u2014 did you mean '" + (place.path.empty() ? near : place.path + "." + near) + "'?";
+    } else if (!other.empty()) {
+      message += " \u2014 did you mean '" + other + "' (another section)?";
     } else if (names.empty()) {
       message += ": '" + place.path + "' takes no keys";
     } else {
@@ -170,6 +174,22 @@ std::shared_ptr<ConfigTree> CaseValidator::section(const YAML::Node& node, const
     }
   }
   return tree;
+}
+
+std::string CaseValidator::elsewhere(const std::string& name) const {
+  // Breadth-first, so the shallowest match is named.
+  std::vector<std::pair<const SectionSchema*, std::string>> queue{{root_, ""}};
+  for (std::size_t i = 0; i < queue.size(); ++i) {
+    const auto [section, prefix] = queue[i];
+    for (const auto& key : section->keys()) {
+      const std::string path = prefix.empty() ? key->name() : prefix + "." + key->name();
+      if (key->name() == name) return path;
+      if (key->type() == KeyType::Section) queue.emplace_back(&key->child(), path);
+      if (key->type() == KeyType::SectionList) queue.emplace_back(&key->child(), path + "[]");
+    }
+    for (const auto& variant : section->variants()) queue.emplace_back(variant.get(), prefix);
+  }
+  return "";
 }
 
 double CaseValidator::number(const YAML::Node& node, const KeySpec& key, const Place& place,

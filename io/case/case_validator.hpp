@@ -42,8 +42,12 @@ class CaseValidator {
   std::string where(const std::string& dotted, const YAML::Mark& mark) const;
   [[noreturn]] void fail(const Place& place, const std::string& shown, const std::string& reason) const;
 
+  // Where else in the schema a key of this name lives ("fluid.dx"), "" if nowhere.
+  std::string elsewhere(const std::string& name) const;
+
   std::string label_;
   std::filesystem::path baseDir_;
+  mutable const SectionSchema* root_ = nullptr;  // set by validate(), for elsewhere()
   std::map<std::string, std::string> overrides_;
 };
 

@@ -69,6 +69,18 @@ TEST(CaseSchema, UnknownKeyFarFromAnyListsTheValidOnes) {
   EXPECT_THAT(message, HasSubstr("valid keys in 'fluid': dx, viscosity, lattice"));
 }
 
+TEST(CaseSchema, KeyInTheWrongSectionNamesTheRightOne) {
+  const auto file = writeCase("fluid:\n  dx: 1\ncoupling:\n  interval: 0.5\n");
+  EXPECT_EQ(inputError([&] { loadCase(file, makeSchema()); }),
+            file.string() + ":4: unknown key 'coupling.interval' \u2014 did you mean 'output.interval' (another section)?");
+}
+
+TEST(CaseSchema, ListElementOutOfRange) {
+  const auto file = writeCase("fluid:\n  dx: 1\ngeometry:\n  mesh: case.yaml\n  thickness: [0.001, -1]\n");
+  EXPECT_EQ(inputError([&] { loadCase(file, makeSchema()); }),
+            file.string() + ":5: geometry.thickness[1] = -1: must be > 0 m");
+}
+
 TEST(CaseSchema, UnknownSection) {
   const auto file = writeCase("fluid:\n  dx: 1\nfluidd:\n  dx: 2\n");
   EXPECT_EQ(inputError([&] { loadCase(file, makeSchema()); }),

@@ -229,6 +229,34 @@ TEST(SurfaceWriter, ReplicatedMeshFromRankZero) {
   }
 }
 
+TEST(SurfaceWriter, DistributedMarkersInRankOrder) {
+  const auto dir = folder();
+  // Each rank holds 2 markers (1-point cells) with global indices.
+  const std::uint64_t first = exscan(2);
+  std::vector<double> points, force;
+  std::vector<std::int64_t> cells;
+  for (std::uint64_t i = first; i < first + 2; ++i) {
+    points.insert(points.end(), {double(i), 0.5, 0});
+    force.insert(force.end(), {0, 0, -double(i)});
+    cells.push_back(std::int64_t(i));
+  }
+  SurfaceWriter writer(dir, "markers", MPI_COMM_WORLD);
+  auto frame = writer.frame(0, 0, SurfaceMesh{points, cells, 1});
+  frame.pointData<double>("force", force, 3);
+  frame.close();
+  const H5File file = H5File::open(dir / "markers_00000000.h5", MPI_COMM_WORLD);
+  EXPECT_EQ(file.shape("points"), (std::vector<std::uint64_t>{2 * std::uint64_t(size()), 3}));
+  EXPECT_EQ(file.readMine<double>("points", 2), points);
+  EXPECT_EQ(file.readMine<std::int64_t>("cells", 2), cells);
+  EXPECT_EQ(file.readMine<double>("force", 2), force);
+  if (rank() == 0) {
+    const std::string xml = slurp(dir / "markers_00000000.xmf");
+    EXPECT_NE(xml.find("TopologyType=\"Polyvertex\" NumberOfElements=\"" + std::to_string(2 * size()) + "\""),
+              std::string::npos);
+    expectReferencesResolve(dir / "markers_00000000.xmf", 3);
+  }
+}
+
 TEST(XmlCheck, CatchesBrokenXml) {
   EXPECT_EQ(xmlProblem("<a><b x=\"1\"/></a>"), "");
   EXPECT_NE(xmlProblem("<a><b></a>"), "");
