@@ -13,13 +13,23 @@ namespace velarium::io {
 
 namespace {
 
-// Value as the user wrote it, for messages: scalars verbatim, lists in flow style.
+// Value as the user wrote it, for messages: scalars verbatim, lists in flow
+// style; kept to one short line so the message stays one line.
 std::string render(const YAML::Node& node) {
   if (!node.IsDefined() || node.IsNull()) return "";
-  if (node.IsScalar()) return node.Scalar();
-  YAML::Emitter out;
-  out << YAML::Flow << node;
-  return out.c_str();
+  std::string text;
+  if (node.IsScalar()) {
+    text = node.Scalar();
+  } else {
+    YAML::Emitter out;
+    out << YAML::Flow << node;
+    text = out.c_str();
+  }
+  for (char& c : text)
+    if (c == '\n' || c == '\r' || c == '\t') c = ' ';
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  if (text.size() > 60) text = text.substr(0, 57) + "...";
+  return text;
 }
 
 std::string kindOf(const YAML::Node& node) {

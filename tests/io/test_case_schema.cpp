@@ -105,6 +105,13 @@ TEST(CaseSchema, WrongType) {
               StartsWith(file5.string() + ":1: fluid = 3: expected a section"));
 }
 
+TEST(CaseSchema, LongOrMultiLineValuesKeepTheMessageOnOneLine) {
+  const auto file = writeCase("fluid:\n  dx: |\n    first line\n    second line\n");
+  const std::string message = inputError([&] { loadCase(file, makeSchema()); });
+  EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  EXPECT_THAT(message, StartsWith(file.string() + ":2: fluid.dx = first line second line: expected"));
+}
+
 TEST(CaseSchema, IntegerAcceptsWholeRealNotation) {
   const Config cfg = loadCase(writeCase("fluid:\n  dx: 1\n  block: 3.2e1\n"), makeSchema());
   EXPECT_EQ(cfg.section("fluid").integer("block"), 32);
@@ -188,11 +195,11 @@ TEST(CaseSchema, OverridesReplaceAndAdd) {
   const auto file = writeCase(kGood);
   const Config cfg = loadCase(file, makeSchema(),
                               {"fluid.dx=0.02", "fluid.lattice=D3Q27", "output.name=roof",
-                               "fluid.gravity=[1, 2, 3]", "fluid.mach=0.1"});
+                               "fluid.gravity=[1, 2, 3]", "fluid.gravity.2=5", "fluid.mach=0.1"});
   EXPECT_DOUBLE_EQ(cfg.section("fluid").real("dx"), 0.02);
   EXPECT_EQ(cfg.section("fluid").string("lattice"), "D3Q27");
   EXPECT_EQ(cfg.section("output").string("name"), "roof");
-  EXPECT_EQ(cfg.section("fluid").vector3("gravity"), (std::array<double, 3>{1, 2, 3}));
+  EXPECT_EQ(cfg.section("fluid").vector3("gravity"), (std::array<double, 3>{1, 2, 5}));
   EXPECT_DOUBLE_EQ(cfg.section("fluid").real("mach"), 0.1);
   EXPECT_EQ(cfg.section("fluid").where("dx"), "--set fluid.dx=0.02");
 }
