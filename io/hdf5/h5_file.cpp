@@ -4,6 +4,7 @@
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <functional>
 #include <numeric>
 #include <stdexcept>
@@ -239,6 +240,23 @@ std::vector<T> H5File::readMine(const std::string& name, std::uint64_t rowCount)
 }
 
 template <class T>
+std::vector<T> H5File::readRows(const std::string& name, const std::vector<std::uint64_t>& rows) const {
+  const auto dims = shape(name);
+  std::uint64_t rowSize = 1;
+  for (std::size_t d = 1; d < dims.size(); ++d) rowSize *= dims[d];
+  std::vector<T> out(rows.size() * rowSize);
+  // Runs of consecutive rows are read in one go; most restarts own runs.
+  for (std::size_t i = 0; i < rows.size();) {
+    std::size_t j = i + 1;
+    while (j < rows.size() && rows[j] == rows[j - 1] + 1) ++j;
+    const auto part = read<T>(name, rows[i], j - i);
+    std::copy(part.begin(), part.end(), out.begin() + static_cast<std::ptrdiff_t>(i * rowSize));
+    i = j;
+  }
+  return out;
+}
+
+template <class T>
 std::vector<T> H5File::readAll(const std::string& name) const {
   return read<T>(name, 0, shape(name).at(0));
 }
@@ -300,7 +318,8 @@ std::string H5File::stringAttribute(const std::string& object, const std::string
   template void H5File::write<T>(const std::string&, std::span<const T>, const std::vector<std::uint64_t>&); \
   template std::vector<T> H5File::read<T>(const std::string&, std::uint64_t, std::uint64_t) const;           \
   template std::vector<T> H5File::readMine<T>(const std::string&, std::uint64_t) const;                      \
-  template std::vector<T> H5File::readAll<T>(const std::string&) const;
+  template std::vector<T> H5File::readAll<T>(const std::string&) const;                                       \
+  template std::vector<T> H5File::readRows<T>(const std::string&, const std::vector<std::uint64_t>&) const;
 VELARIUM_H5_TYPE(double)
 VELARIUM_H5_TYPE(float)
 VELARIUM_H5_TYPE(std::uint8_t)

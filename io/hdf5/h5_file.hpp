@@ -46,6 +46,10 @@ class H5File {
   // Collective mirror of write(): this rank's rowCount rows, after those of lower ranks.
   template <class T>
   std::vector<T> readMine(const std::string& name, std::uint64_t rowCount) const;
+  // Any rows, in the order asked (independent): a restart that owns other
+  // blocks than the run that wrote the file.
+  template <class T>
+  std::vector<T> readRows(const std::string& name, const std::vector<std::uint64_t>& rows) const;
   // The whole dataset, on every rank (for small data).
   template <class T>
   std::vector<T> readAll(const std::string& name) const;
