@@ -1,6 +1,9 @@
 #include "app/cli.hpp"
 
+#include "app/bench_command.hpp"
+
 #include <CLI/CLI.hpp>
+#include <mpi.h>
 #include <velarium/version.hpp>
 
 #include <iostream>
@@ -8,15 +11,21 @@
 namespace velarium::app {
 
 int runCommandLine(int argc, char** argv) {
-  CLI::App cli{"velarium: thin membrane structures in wind (lattice-Boltzmann FSI)"};
-  cli.set_version_flag("--version", std::string("velarium ") + kVersion);
-  cli.require_subcommand(0, 1);
-  try {
-    cli.parse(argc, argv);
-  } catch (const CLI::ParseError& e) {
-    return cli.exit(e);
+  MPI_Init(&argc, &argv);
+  int exitCode = 0;
+  {
+    CLI::App cli{"velarium: thin membrane structures in wind (lattice-Boltzmann FSI)"};
+    cli.set_version_flag("--version", std::string("velarium ") + kVersion);
+    cli.require_subcommand(1);
+    addBenchCommand(cli, exitCode);
+    try {
+      cli.parse(argc, argv);
+    } catch (const CLI::ParseError& e) {
+      exitCode = cli.exit(e);
+    }
   }
-  return 0;
+  MPI_Finalize();
+  return exitCode;
 }
 
 }  // namespace velarium::app

@@ -1,2 +1,11 @@
 velarium_library(velarium_lbm lbm)
 target_link_libraries(velarium_lbm PUBLIC velarium_io MPI::MPI_CXX OpenMP::OpenMP_CXX OpenVDB::openvdb velarium::fftw3)
+# The kernels are written as loops over 64-byte chunks; on AVX-512 machines
+# GCC otherwise splits them into 256-bit halves (measured 25 % slower).
+if(VELARIUM_NATIVE)
+  include(CheckCXXCompilerFlag)
+  check_cxx_compiler_flag(-mprefer-vector-width=512 VELARIUM_HAS_VECTOR_WIDTH)
+  if(VELARIUM_HAS_VECTOR_WIDTH)
+    target_compile_options(velarium_lbm PRIVATE -mprefer-vector-width=512)
+  endif()
+endif()

@@ -1,0 +1,65 @@
+#include "app/bench_command.hpp"
+
+#include "lbm/benchmark/lattice_benchmark.hpp"
+
+#include <mpi.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+
+namespace velarium::app {
+
+namespace {
+struct BenchArgs {
+  lbm::BenchmarkOptions o;
+  std::string collision = "trt";
+  bool les = false;
+  bool json = false;
+};
+}  // namespace
+
+void addBenchCommand(CLI::App& cli, int& exitCode) {
+  auto args = std::make_shared<BenchArgs>();
+  auto* cmd = cli.add_subcommand("bench", "Measure the fluid kernel against the memory-bandwidth bound");
+  cmd->add_option("--lattice", args->o.lattice, "velocity set")->check(CLI::IsMember({"D3Q19", "D3Q27"}))->capture_default_str();
+  cmd->add_option("--precision", args->o.precision, "real type")->check(CLI::IsMember({"double", "float"}))->capture_default_str();
+  cmd->add_option("--collision", args->collision, "collision model")->check(CLI::IsMember({"bgk", "trt", "regularized"}))->capture_default_str();
+  cmd->add_flag("--les", args->les, "Smagorinsky eddy viscosity");
+  cmd->add_option("--cells", args->o.cells, "edge of the periodic box in cells")->check(CLI::Range(8, 1024))->capture_default_str();
+  cmd->add_option("--block", args->o.blockSize, "block edge in cells")->check(CLI::Range(4, 512))->capture_default_str();
+  cmd->add_option("--steps", args->o.steps, "time steps (0: about two seconds)")->capture_default_str();
+  cmd->add_flag("--json", args->json, "one JSON object on one line");
+  cmd->callback([args, &exitCode] {
+    auto& o = args->o;
+    o.collision.model = args->collision == "bgk" ? lbm::CollisionModel::BGK
+                        : args->collision == "trt" ? lbm::CollisionModel::TRT
+                                                   : lbm::CollisionModel::Regularized;
+    o.collision.les = args->les;
+    o.collision.tau = 0.6;
+    const auto r = lbm::runLatticeBenchmark(o, MPI_COMM_WORLD);
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    if (rank != 0) return;
+    if (args->json) {
+      std::printf(
+          "{\"mlups\": %.2f, \"bound_mlups\": %.2f, \"fraction\": %.3f, \"bandwidth_gbs\": %.2f, "
+          "\"stream_copy_gbs\": %.2f, \"stream_triad_gbs\": %.2f, \"lattice\": \"%s\", \"precision\": \"%s\", "
+          "\"collision\": \"%s\", \"les\": %s, \"cells\": %ld, \"threads\": %d, \"ranks\": %d}\n",
+          r.mlups, r.boundMlups, r.fraction, r.bandwidthGBs, r.streamCopyGBs, r.streamTriadGBs, o.lattice.c_str(),
+          o.precision.c_str(), args->collision.c_str(), args->les ? "true" : "false", r.cells, r.threads, r.ranks);
+    } else {
+      std::printf("%s %s %s%s, %ld cells, %d rank(s) x %d thread(s), %ld steps\n", o.lattice.c_str(),
+                  o.precision.c_str(), args->collision.c_str(), args->les ? "+les" : "", r.cells, r.ranks, r.threads,
+                  r.steps);
+      std::printf("  kernel        %8.1f MLUPS\n", r.mlups);
+      std::printf("  bound         %8.1f MLUPS  (in-place %d-array sweep: %.1f GB/s)\n", r.boundMlups,
+                  o.lattice == "D3Q27" ? 27 : 19, r.bandwidthGBs);
+      std::printf("  fraction      %8.3f\n", r.fraction);
+      std::printf("  STREAM copy   %8.1f GB/s, triad %.1f GB/s (for reference)\n", r.streamCopyGBs, r.streamTriadGBs);
+    }
+    exitCode = 0;
+  });
+}
+
+}  // namespace velarium::app

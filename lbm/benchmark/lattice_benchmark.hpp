@@ -1,0 +1,31 @@
+#pragma once
+// `velarium bench`: a periodic box of the bulk kernel against the in-place
+// bandwidth bound measured in the same run.
+#include "lbm/kernel/collision_model.hpp"
+
+#include <mpi.h>
+
+#include <string>
+
+namespace velarium::lbm {
+
+struct BenchmarkOptions {
+  std::string lattice = "D3Q19";
+  std::string precision = "double";
+  CollisionParams collision{};
+  int cells = 128;      // edge of the cubic box
+  int blockSize = 64;
+  int steps = 0;        // 0: chosen to run about two seconds
+};
+
+struct BenchmarkResult {
+  double mlups = 0, boundMlups = 0, fraction = 0;
+  double bandwidthGBs = 0, streamCopyGBs = 0, streamTriadGBs = 0;
+  int threads = 1, ranks = 1;
+  long cells = 0;
+  long steps = 0;
+};
+
+BenchmarkResult runLatticeBenchmark(const BenchmarkOptions& options, MPI_Comm comm);
+
+}  // namespace velarium::lbm

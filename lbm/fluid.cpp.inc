@@ -1,0 +1,261 @@
+#include "lbm/fluid.hpp"
+
+#include "lbm/kernel/stream_collide.hpp"
+#include "lbm/lattice.hpp"
+
+#include <omp.h>
+
+#include <stdexcept>
+
+namespace velarium::lbm {
+
+template <class L, class Real>
+Fluid<L, Real>::Fluid(const Domain& domain, const CollisionParams& collision, Geometry geometry)
+    : domain_(domain), shape_(domain.spec().blockSize), collision_(collision), geometry_(std::move(geometry)) {
+  if (!geometry_.cellType) throw std::invalid_argument("Fluid needs a cell-type function");
+  localIndex_.assign(domain.allBlocks().size(), -1);
+  const int n = shape_.n;
+  const auto global = domain.cells();
+  for (int gid : domain.localBlocks()) {
+    const auto& info = domain.block(gid);
+    localIndex_[gid] = int(blocks_.size());
+    Block<Real> b;
+    b.globalId = gid;
+    b.coord = info.coord;
+    b.f = AlignedBuffer<Real>(std::size_t(L::Q) * shape_.cells);
+    b.type = AlignedBuffer<std::uint8_t>(shape_.cells);
+    bool needsBoundary = false;
+    for (int z = 0; z <= n + 1; ++z)
+      for (int y = 0; y <= n + 1; ++y)
+        for (int x = 0; x <= n + 1; ++x) {
+          std::array<long, 3> c{long(info.coord[0]) * n + x - 1, long(info.coord[1]) * n + y - 1,
+                                long(info.coord[2]) * n + z - 1};
+          c = domain.wrap(c);
+          CellType t = geometry_.cellType(c);
+          // A ghost cell in an unallocated block is solid whatever the
+          // geometry says: nothing would ever fill it.
+          const bool inside = c[0] >= 0 && c[0] < global[0] && c[1] >= 0 && c[1] < global[1] && c[2] >= 0 &&
+                              c[2] < global[2];
+          if (inside && !shape_.interior(x, y, z)) {
+            std::array<int, 3> dir{x == 0 ? -1 : x == n + 1 ? 1 : 0, y == 0 ? -1 : y == n + 1 ? 1 : 0,
+                                   z == 0 ? -1 : z == n + 1 ? 1 : 0};
+            if (!domain.neighbor(info.coord, dir) && t == CellType::Fluid) t = CellType::Wall;
+          }
+          if (!inside && t == CellType::Fluid) t = CellType::Wall;
+          b.type[shape_.index(x, y, z)] = std::uint8_t(t);
+          if (t == CellType::Velocity || t == CellType::Pressure) {
+            needsBoundary = true;
+            b.boundaryCells.push_back(shape_.index(x, y, z));
+          }
+        }
+    if (needsBoundary) {
+      b.boundary = AlignedBuffer<Real>(4 * shape_.cells);
+      for (std::size_t i = 3 * shape_.cells; i < 4 * shape_.cells; ++i) b.boundary[i] = Real(1);
+    }
+    blocks_.push_back(std::move(b));
+  }
+  classifyRows();
+  refreshBoundaries();
+  exchange_ = std::make_unique<GhostExchange<L, Real>>(domain, shape_, localIndex_);
+}
+
+template <class L, class Real>
+void Fluid<L, Real>::classifyRows() {
+  const int n = shape_.n;
+  for (auto& b : blocks_) {
+    b.bulkRow.assign(std::size_t(n) * n, 0);
+    for (int z = 1; z <= n; ++z)
+      for (int y = 1; y <= n; ++y) {
+        bool all = true;
+        for (int dz = -1; dz <= 1 && all; ++dz)
+          for (int dy = -1; dy <= 1 && all; ++dy)
+            for (int x = 0; x <= n + 1; ++x)
+              if (CellType(b.type[shape_.index(x, y + dy, z + dz)]) != CellType::Fluid) { all = false; break; }
+        b.bulkRow[std::size_t(z - 1) * n + (y - 1)] = all;
+      }
+  }
+}
+
+template <class L, class Real>
+void Fluid<L, Real>::refreshBoundaries() {
+  if (!geometry_.boundaryValue) return;
+  const int n = shape_.n;
+  for (auto& b : blocks_) {
+    if (b.boundary.empty()) continue;
+    BoundaryView<Real> bv(b, shape_.cells);
+    for (auto idx : b.boundaryCells) {
+      const long local = idx - BlockShape::kLead;
+      const int z = int(local / shape_.planeStride), y = int((local % shape_.planeStride) / shape_.rowStride),
+                x = int(local % shape_.rowStride);
+      std::array<long, 3> c{long(b.coord[0]) * n + x - 1, long(b.coord[1]) * n + y - 1, long(b.coord[2]) * n + z - 1};
+      c = domain_.wrap(c);
+      std::array<double, 3> u{0, 0, 0};
+      double rho = 1;
+      geometry_.boundaryValue(c, time_, u, rho);
+      bv.ux[idx] = Real(u[0]);
+      bv.uy[idx] = Real(u[1]);
+      bv.uz[idx] = Real(u[2]);
+      bv.rho[idx] = Real(rho);
+    }
+  }
+}
+
+template <class L, class Real>
+void Fluid<L, Real>::initialize(
+    const std::function<void(const std::array<long, 3>&, double&, std::array<double, 3>&)>& init) {
+  if (!natural()) throw std::logic_error("Fluid::initialize needs an even time step");
+  const int n = shape_.n;
+  for (auto& b : blocks_)
+    for (int z = 1; z <= n; ++z)
+      for (int y = 1; y <= n; ++y)
+        for (int x = 1; x <= n; ++x) {
+          const auto idx = shape_.index(x, y, z);
+          double rho = 1;
+          std::array<double, 3> u{0, 0, 0};
+          if (CellType(b.type[idx]) == CellType::Fluid)
+            init({long(b.coord[0]) * n + x - 1, long(b.coord[1]) * n + y - 1, long(b.coord[2]) * n + z - 1}, rho, u);
+          const double usq = u[0] * u[0] + u[1] * u[1] + u[2] * u[2];
+          for (int i = 0; i < L::Q; ++i) {
+            const double cu = L::c[i][0] * u[0] + L::c[i][1] * u[1] + L::c[i][2] * u[2];
+            b.pop(i, shape_.cells)[idx] = Real(L::w[i] * (rho - 1 + rho * (3 * cu + 4.5 * cu * cu - 1.5 * usq)));
+          }
+          if (!b.boundary.empty()) {
+            BoundaryView<Real> bv(b, shape_.cells);
+            bv.ux[idx] = Real(u[0]);
+            bv.uy[idx] = Real(u[1]);
+            bv.uz[idx] = Real(u[2]);
+          }
+        }
+}
+
+namespace {
+
+template <class L, class Real, CollisionModel M, bool LES, bool Forced>
+void planeFor(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k, int z, bool odd) {
+  if (odd) updatePlane<L, Real, M, LES, Forced, true>(b, s, k, z);
+  else updatePlane<L, Real, M, LES, Forced, false>(b, s, k, z);
+}
+
+template <class L, class Real, CollisionModel M>
+void planeForModel(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k, int z, bool odd, bool les) {
+  const bool forced = !b.force.empty();
+  if (les) {
+    if (forced) planeFor<L, Real, M, true, true>(b, s, k, z, odd);
+    else planeFor<L, Real, M, true, false>(b, s, k, z, odd);
+  } else {
+    if (forced) planeFor<L, Real, M, false, true>(b, s, k, z, odd);
+    else planeFor<L, Real, M, false, false>(b, s, k, z, odd);
+  }
+}
+
+}  // namespace
+
+template <class L, class Real>
+void Fluid<L, Real>::runKernels(bool odd) {
+  const KernelConstants<Real> k(collision_);
+  const int n = shape_.n;
+  const long work = long(blocks_.size()) * n;
+  const CollisionModel model = collision_.model;
+  const bool les = collision_.les;
+#pragma omp parallel for schedule(static)
+  for (long item = 0; item < work; ++item) {
+    Block<Real>& b = blocks_[std::size_t(item / n)];
+    const int z = int(item % n) + 1;
+    switch (model) {
+      case CollisionModel::BGK: planeForModel<L, Real, CollisionModel::BGK>(b, shape_, k, z, odd, les); break;
+      case CollisionModel::TRT: planeForModel<L, Real, CollisionModel::TRT>(b, shape_, k, z, odd, les); break;
+      case CollisionModel::Regularized:
+        planeForModel<L, Real, CollisionModel::Regularized>(b, shape_, k, z, odd, les);
+        break;
+    }
+  }
+}
+
+template <class L, class Real>
+void Fluid<L, Real>::step() {
+  const bool odd = time_ % 2 == 1;
+  runKernels(odd);
+  if (odd) exchange_->push(blocks_);
+  else exchange_->pull(blocks_);
+  ++time_;
+}
+
+template <class L, class Real>
+Macroscopic Fluid<L, Real>::macroscopic(int localBlock) const {
+  const Block<Real>& b = blocks_[localBlock];
+  const int n = shape_.n;
+  Macroscopic m;
+  const std::size_t N = std::size_t(n) * n * n;
+  m.rho.assign(N, 1.0);
+  m.ux.assign(N, 0.0);
+  m.uy.assign(N, 0.0);
+  m.uz.assign(N, 0.0);
+  BoundaryView<Real> bv(const_cast<Block<Real>&>(b), shape_.cells);
+  const Real* F = b.force.empty() ? nullptr : b.force.data();
+  const bool oddNext = !natural();
+  std::size_t k = 0;
+  for (int z = 1; z <= n; ++z)
+    for (int y = 1; y <= n; ++y)
+      for (int x = 1; x <= n; ++x, ++k) {
+        const auto idx = shape_.index(x, y, z);
+        if (CellType(b.type[idx]) != CellType::Fluid) continue;
+        Real f[L::Q];
+        if (oddNext) loadCell<L, Real, true>(b, shape_, idx, f, bv);
+        else loadCell<L, Real, false>(b, shape_, idx, f, bv);
+        double rho = 1, jx = 0, jy = 0, jz = 0;
+        for (int i = 0; i < L::Q; ++i) {
+          rho += f[i];
+          jx += L::c[i][0] * double(f[i]);
+          jy += L::c[i][1] * double(f[i]);
+          jz += L::c[i][2] * double(f[i]);
+        }
+        if (F) {
+          jx += 0.5 * F[idx];
+          jy += 0.5 * F[shape_.cells + idx];
+          jz += 0.5 * F[2 * shape_.cells + idx];
+        }
+        m.rho[k] = rho;
+        m.ux[k] = jx / rho;
+        m.uy[k] = jy / rho;
+        m.uz[k] = jz / rho;
+      }
+  return m;
+}
+
+template <class L, class Real>
+Real* Fluid<L, Real>::force(int localBlock) {
+  auto& b = blocks_[localBlock];
+  if (b.force.empty()) b.force = AlignedBuffer<Real>(3 * shape_.cells);
+  return b.force.data();
+}
+
+template <class L, class Real>
+void Fluid<L, Real>::clearForces() {
+  for (auto& b : blocks_)
+    if (!b.force.empty()) std::fill(b.force.data(), b.force.data() + b.force.size(), Real(0));
+}
+
+template <class L, class Real>
+std::array<double, 4> Fluid<L, Real>::totals() const {
+  std::array<double, 4> t{0, 0, 0, 0};
+  for (std::size_t lb = 0; lb < blocks_.size(); ++lb) {
+    const auto m = macroscopic(int(lb));
+    const Block<Real>& b = blocks_[lb];
+    const int n = shape_.n;
+    std::size_t k = 0;
+    for (int z = 1; z <= n; ++z)
+      for (int y = 1; y <= n; ++y)
+        for (int x = 1; x <= n; ++x, ++k)
+          if (CellType(b.type[shape_.index(x, y, z)]) == CellType::Fluid) {
+            t[0] += m.rho[k];
+            t[1] += m.rho[k] * m.ux[k];
+            t[2] += m.rho[k] * m.uy[k];
+            t[3] += m.rho[k] * m.uz[k];
+          }
+  }
+  std::array<double, 4> g{};
+  MPI_Allreduce(t.data(), g.data(), 4, MPI_DOUBLE, MPI_SUM, domain_.comm());
+  return g;
+}
+
+}  // namespace velarium::lbm

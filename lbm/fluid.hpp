@@ -1,0 +1,82 @@
+#pragma once
+// The lattice-Boltzmann fluid on the blocks this rank owns: populations,
+// cell types, optional force fields, boundary values, and the time step
+// (kernel + ghost exchange). Lattice units throughout (see lbm/units.hpp).
+#include "lbm/block.hpp"
+#include "lbm/domain.hpp"
+#include "lbm/ghost_exchange.hpp"
+#include "lbm/kernel/collision_model.hpp"
+
+#include <array>
+#include <functional>
+#include <memory>
+#include <vector>
+
+namespace velarium::lbm {
+
+// What the fluid needs to know about the geometry, in global cell
+// coordinates; cells one beyond a non-periodic domain face are asked too.
+struct Geometry {
+  std::function<CellType(const std::array<long, 3>&)> cellType;
+  // Lattice velocity of Velocity cells and lattice density of Pressure cells
+  // at time step t (called at set-up and by refreshBoundaries).
+  std::function<void(const std::array<long, 3>&, long t, std::array<double, 3>& u, double& rho)> boundaryValue;
+};
+
+struct Macroscopic {
+  std::vector<double> rho, ux, uy, uz;  // n^3 interior cells of one block, x fastest
+};
+
+template <class L, class Real>
+class Fluid {
+ public:
+  Fluid(const Domain& domain, const CollisionParams& collision, Geometry geometry);
+
+  // Advance one time step (kernel on every local block, then ghost exchange).
+  void step();
+  long time() const { return time_; }
+  // Populations sit in their natural slots after an odd step (even time).
+  bool natural() const { return time_ % 2 == 0; }
+
+  // Equilibrium at (rho, u) in every fluid cell, from a function of the
+  // global cell coordinate. Requires natural().
+  void initialize(const std::function<void(const std::array<long, 3>&, double& rho, std::array<double, 3>& u)>& init);
+  // Re-evaluates boundary values of Velocity and Pressure cells at time().
+  void refreshBoundaries();
+
+  // Density and velocity of one local block's interior, at either parity.
+  Macroscopic macroscopic(int localBlock) const;
+
+  // Per-cell body force (lattice units), allocated on demand for one block.
+  Real* force(int localBlock);
+  void clearForces();
+
+  const Domain& domain() const { return domain_; }
+  const BlockShape& shape() const { return shape_; }
+  std::vector<Block<Real>>& blocks() { return blocks_; }
+  const std::vector<Block<Real>>& blocks() const { return blocks_; }
+  const CollisionParams& collision() const { return collision_; }
+  void setCollision(const CollisionParams& p) { collision_ = p; }
+  // Rebuilds per-row bulk flags after cell types changed (e.g. obstacles).
+  void classifyRows();
+  // For checkpoints and rollback: the whole population state and clock.
+  void setTime(long t) { time_ = t; }
+
+  // Total mass (sum of rho over fluid cells) and momentum, all ranks.
+  std::array<double, 4> totals() const;
+
+ private:
+  void runKernels(bool odd);
+  void pushVelocityToBoundary();
+
+  const Domain& domain_;
+  BlockShape shape_;
+  CollisionParams collision_;
+  Geometry geometry_;
+  std::vector<Block<Real>> blocks_;
+  std::vector<int> localIndex_;  // global id -> local index or -1
+  std::unique_ptr<GhostExchange<L, Real>> exchange_;
+  long time_ = 0;
+};
+
+}  // namespace velarium::lbm

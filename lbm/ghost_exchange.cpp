@@ -1,0 +1,196 @@
+#include "lbm/ghost_exchange.hpp"
+
+#include "lbm/lattice.hpp"
+
+#include <algorithm>
+#include <tuple>
+
+namespace velarium::lbm {
+
+namespace {
+
+std::vector<std::array<int, 3>> neighbourDirections() {
+  std::vector<std::array<int, 3>> d;
+  for (int z = -1; z <= 1; ++z)
+    for (int y = -1; y <= 1; ++y)
+      for (int x = -1; x <= 1; ++x)
+        if (x || y || z) d.push_back({x, y, z});
+  return d;
+}
+
+template <class L>
+bool crosses(int j, const std::array<int, 3>& o) {
+  for (int a = 0; a < 3; ++a)
+    if (o[a] != 0 && L::c[j][a] != o[a]) return false;
+  return true;
+}
+
+struct Box {
+  std::array<int, 3> lo, hi;
+  long volume() const {
+    long v = 1;
+    for (int a = 0; a < 3; ++a) v *= std::max(0, hi[a] - lo[a] + 1);
+    return v;
+  }
+};
+
+template <class L>
+Box ghostBox(int n, const std::array<int, 3>& o, int j) {
+  Box b;
+  for (int a = 0; a < 3; ++a) {
+    if (o[a] == 1) b.lo[a] = b.hi[a] = n + 1;
+    else if (o[a] == -1) b.lo[a] = b.hi[a] = 0;
+    else {
+      b.lo[a] = std::max(1, 1 + L::c[j][a]);
+      b.hi[a] = std::min(n, n + L::c[j][a]);
+    }
+  }
+  return b;
+}
+
+int directionIndex(const std::vector<std::array<int, 3>>& dirs, const std::array<int, 3>& o) {
+  return int(std::find(dirs.begin(), dirs.end(), o) - dirs.begin());
+}
+
+}  // namespace
+
+template <class L, class Real>
+GhostExchange<L, Real>::GhostExchange(const Domain& domain, const BlockShape& shape,
+                                      const std::vector<int>& localIndexOfGlobal)
+    : domain_(domain), shape_(shape), dirs_(neighbourDirections()) {
+  const int me = domain.rank();
+  std::map<int, Peer> peers;
+  // Each (B, o) pair with an allocated N is one link.
+  std::vector<std::tuple<int, int, int>> remoteGhost, remoteLayer;  // (B gid, dir, N gid)
+  for (const auto& info : domain.allBlocks()) {
+    for (int d = 0; d < int(dirs_.size()); ++d) {
+      auto nb = domain.neighbor(info.coord, dirs_[d]);
+      if (!nb) continue;
+      const auto& ninfo = domain.block(*nb);
+      const bool bHere = info.rank == me, nHere = ninfo.rank == me;
+      if (!bHere && !nHere) continue;
+      Link link{bHere ? localIndexOfGlobal[info.globalId] : -1, nHere ? localIndexOfGlobal[*nb] : -1, d};
+      if (bHere && nHere) local_.push_back(link);
+      else if (bHere) peers[ninfo.rank].ghostHere.push_back(link);
+      else peers[info.rank].layerHere.push_back(link);
+    }
+  }
+  // allBlocks() is in global-id order and directions in a fixed order, so
+  // both sides of a peer pair list their links identically.
+  for (auto& [rank, p] : peers) {
+    p.rank = rank;
+    std::size_t g = 0, l = 0;
+    for (const auto& k : p.ghostHere) g += segmentSize(k.dir);
+    for (const auto& k : p.layerHere) l += segmentSize(k.dir);
+    p.recvBuf.resize(std::max(g, l));
+    p.sendBuf.resize(std::max(g, l));
+    peers_.push_back(std::move(p));
+  }
+}
+
+template <class L, class Real>
+std::size_t GhostExchange<L, Real>::segmentSize(int dir) const {
+  std::size_t s = 0;
+  for (int j = 0; j < L::Q; ++j)
+    if (crosses<L>(j, dirs_[dir])) s += std::size_t(ghostBox<L>(shape_.n, dirs_[dir], j).volume());
+  return s;
+}
+
+template <class L, class Real>
+std::size_t GhostExchange<L, Real>::bytesPerExchange() const {
+  std::size_t s = 0;
+  for (const auto& k : local_) s += segmentSize(k.dir);
+  for (const auto& p : peers_) {
+    for (const auto& k : p.ghostHere) s += segmentSize(k.dir);
+  }
+  return s * sizeof(Real);
+}
+
+// Walks the cells of block b's ghost region `dir` (ToBuffer: b is the ghost
+// side) or of the matching layer (b is the neighbour side), copying between
+// the block and buf. write=true copies buf -> block.
+template <class L, class Real>
+template <bool GhostSide>
+std::size_t GhostExchange<L, Real>::packGhost(Block<Real>& b, int dir, Real* buf, bool write) {
+  const auto& o = dirs_[dir];
+  const int n = shape_.n;
+  std::size_t k = 0;
+  for (int j = 0; j < L::Q; ++j) {
+    if (!crosses<L>(j, o)) continue;
+    Real* pop = b.pop(j, shape_.cells);
+    Box box = ghostBox<L>(n, o, j);
+    std::array<int, 3> shift{0, 0, 0};
+    if (!GhostSide)
+      for (int a = 0; a < 3; ++a) shift[a] = -o[a] * n;
+    for (int z = box.lo[2]; z <= box.hi[2]; ++z)
+      for (int y = box.lo[1]; y <= box.hi[1]; ++y) {
+        Real* p = pop + shape_.index(box.lo[0] + shift[0], y + shift[1], z + shift[2]);
+        const int len = box.hi[0] - box.lo[0] + 1;
+        if (write)
+          for (int x = 0; x < len; ++x) p[x] = buf[k + x];
+        else
+          for (int x = 0; x < len; ++x) buf[k + x] = p[x];
+        k += std::size_t(std::max(len, 0));
+      }
+  }
+  return k;
+}
+
+template <class L, class Real>
+void GhostExchange<L, Real>::run(std::vector<Block<Real>>& blocks, bool pull) {
+  std::vector<MPI_Request> reqs;
+  reqs.reserve(2 * peers_.size());
+  const int tag = pull ? 41 : 42;
+  const MPI_Datatype type = sizeof(Real) == 8 ? MPI_DOUBLE : MPI_FLOAT;
+  for (auto& p : peers_) {
+    const auto& incoming = pull ? p.ghostHere : p.layerHere;
+    std::size_t len = 0;
+    for (const auto& k : incoming) len += segmentSize(k.dir);
+    reqs.emplace_back();
+    MPI_Irecv(p.recvBuf.data(), int(len), type, p.rank, tag, domain_.comm(), &reqs.back());
+  }
+  for (auto& p : peers_) {
+    const auto& outgoing = pull ? p.layerHere : p.ghostHere;
+    std::size_t off = 0;
+    for (const auto& k : outgoing) {
+      if (pull) off += packGhost<false>(blocks[k.layerBlock], k.dir, p.sendBuf.data() + off, false);
+      else off += packGhost<true>(blocks[k.ghostBlock], k.dir, p.sendBuf.data() + off, false);
+    }
+    reqs.emplace_back();
+    MPI_Isend(p.sendBuf.data(), int(off), type, p.rank, tag, domain_.comm(), &reqs.back());
+  }
+  // Local links while messages travel. Each (block, cell, slot) target is
+  // written by exactly one link, so links run in parallel.
+#pragma omp parallel
+  {
+    std::vector<Real> tmp;
+#pragma omp for schedule(dynamic, 4)
+    for (std::size_t i = 0; i < local_.size(); ++i) {
+      const Link& k = local_[i];
+      tmp.resize(segmentSize(k.dir));
+      if (pull) {
+        packGhost<false>(blocks[k.layerBlock], k.dir, tmp.data(), false);
+        packGhost<true>(blocks[k.ghostBlock], k.dir, tmp.data(), true);
+      } else {
+        packGhost<true>(blocks[k.ghostBlock], k.dir, tmp.data(), false);
+        packGhost<false>(blocks[k.layerBlock], k.dir, tmp.data(), true);
+      }
+    }
+  }
+  MPI_Waitall(int(reqs.size()), reqs.data(), MPI_STATUSES_IGNORE);
+  for (auto& p : peers_) {
+    const auto& incoming = pull ? p.ghostHere : p.layerHere;
+    std::size_t off = 0;
+    for (const auto& k : incoming) {
+      if (pull) off += packGhost<true>(blocks[k.ghostBlock], k.dir, p.recvBuf.data() + off, true);
+      else off += packGhost<false>(blocks[k.layerBlock], k.dir, p.recvBuf.data() + off, true);
+    }
+  }
+}
+
+template class GhostExchange<D3Q19, double>;
+template class GhostExchange<D3Q19, float>;
+template class GhostExchange<D3Q27, double>;
+template class GhostExchange<D3Q27, float>;
+
+}  // namespace velarium::lbm

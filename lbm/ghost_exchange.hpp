@@ -1,0 +1,55 @@
+#pragma once
+// Ghost-layer exchange for the AA pattern. For a block B and a neighbour N in
+// direction o (face, edge or corner) only the populations j whose velocity
+// points from B into o cross, and only on the cells whose partner inside the
+// block exists (box(o, j)). After an even step B's ghosts pull them from N's
+// layer; after an odd step B's ghosts, which the odd step wrote, are pushed
+// back into N's layer. Remote neighbours go through one non-blocking message
+// per peer rank in a deterministic order, so results do not depend on ranks.
+#include "lbm/block.hpp"
+#include "lbm/domain.hpp"
+
+#include <array>
+#include <map>
+#include <vector>
+
+namespace velarium::lbm {
+
+template <class L, class Real>
+class GhostExchange {
+ public:
+  GhostExchange(const Domain& domain, const BlockShape& shape, const std::vector<int>& localIndexOfGlobal);
+
+  // After an even step: ghosts <- neighbours' layers.
+  void pull(std::vector<Block<Real>>& blocks) { run(blocks, true); }
+  // After an odd step: neighbours' layers <- ghosts.
+  void push(std::vector<Block<Real>>& blocks) { run(blocks, false); }
+
+  std::size_t bytesPerExchange() const;
+
+ private:
+  struct Link {
+    int ghostBlock;   // local index of B (or -1 when B is remote)
+    int layerBlock;   // local index of N (or -1 when N is remote)
+    int dir;          // index of o in kDirs
+  };
+  struct Peer {
+    int rank;
+    std::vector<Link> ghostHere;  // B local, N on peer: pull receives, push sends
+    std::vector<Link> layerHere;  // N local, B on peer: pull sends, push receives
+    std::vector<Real> sendBuf, recvBuf;
+  };
+
+  void run(std::vector<Block<Real>>& blocks, bool pull);
+  template <bool ToBuffer>
+  std::size_t packGhost(Block<Real>& b, int dir, Real* buf, bool write);
+  std::size_t segmentSize(int dir) const;
+
+  const Domain& domain_;
+  BlockShape shape_;
+  std::vector<std::array<int, 3>> dirs_;
+  std::vector<Link> local_;
+  std::vector<Peer> peers_;
+};
+
+}  // namespace velarium::lbm

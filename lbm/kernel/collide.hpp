@@ -1,0 +1,177 @@
+#pragma once
+// Collision of a chunk of W cells held in registers/L1 as f[Q][W]. Every
+// arithmetic statement is a loop over the W lanes, so the compiler emits
+// straight SIMD code; the direction loops are unrolled at compile time.
+//
+// Populations are stored as deviations from the rest weights (f_i - w_i):
+// this keeps float rounding small at low Mach number and costs nothing.
+#include "lbm/kernel/collision_model.hpp"
+#include "lbm/lattice.hpp"
+
+#include <cmath>
+
+namespace velarium::lbm {
+
+template <class Real>
+struct KernelConstants {
+  Real omega;       // 1/tau
+  Real omegaMinus;  // TRT antisymmetric rate
+  Real tau;
+  Real lesFactor;   // 18*sqrt(2)*Cs^2
+  Real magic;
+  explicit KernelConstants(const CollisionParams& p)
+      : omega(Real(1.0 / p.tau)),
+        omegaMinus(Real(1.0 / (p.magic / (p.tau - 0.5) + 0.5))),
+        tau(Real(p.tau)),
+        lesFactor(Real(18.0 * std::sqrt(2.0) * p.smagorinsky * p.smagorinsky)),
+        magic(Real(p.magic)) {}
+};
+
+#define VEL_LANES _Pragma("GCC ivdep") for (int w = 0; w < W; ++w)
+
+template <class L, class Real, int W, CollisionModel M, bool LES, bool Forced>
+inline __attribute__((always_inline)) void collideChunk(Real (&f)[L::Q][W], const Real* __restrict fx,
+                                                        const Real* __restrict fy, const Real* __restrict fz,
+                                                        const KernelConstants<Real>& k, Real* __restrict rhoOut,
+                                                        Real* __restrict uxOut, Real* __restrict uyOut,
+                                                        Real* __restrict uzOut) {
+  constexpr int Q = L::Q;
+  Real drho[W], ux[W], uy[W], uz[W], rho[W], usq[W];
+  Real Fx[W], Fy[W], Fz[W];
+  VEL_LANES { drho[w] = 0; ux[w] = 0; uy[w] = 0; uz[w] = 0; }
+  staticFor<Q>([&]<int i>() {
+    constexpr Real cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
+    VEL_LANES {
+      drho[w] += f[i][w];
+      if constexpr (cx != 0) ux[w] += cx * f[i][w];
+      if constexpr (cy != 0) uy[w] += cy * f[i][w];
+      if constexpr (cz != 0) uz[w] += cz * f[i][w];
+    }
+  });
+  VEL_LANES {
+    if constexpr (Forced) { Fx[w] = fx[w]; Fy[w] = fy[w]; Fz[w] = fz[w]; }
+    else { Fx[w] = 0; Fy[w] = 0; Fz[w] = 0; }
+    rho[w] = Real(1) + drho[w];
+    const Real inv = Real(1) / rho[w];
+    ux[w] = (ux[w] + Real(0.5) * Fx[w]) * inv;
+    uy[w] = (uy[w] + Real(0.5) * Fy[w]) * inv;
+    uz[w] = (uz[w] + Real(0.5) * Fz[w]) * inv;
+    usq[w] = Real(1.5) * (ux[w] * ux[w] + uy[w] * uy[w] + uz[w] * uz[w]);
+  }
+  if (rhoOut) {
+    VEL_LANES { rhoOut[w] = rho[w]; uxOut[w] = ux[w]; uyOut[w] = uy[w]; uzOut[w] = uz[w]; }
+  }
+
+  // Non-equilibrium stress: needed by the eddy viscosity and the regularization.
+  constexpr bool needPi = LES || M == CollisionModel::Regularized;
+  Real pxx[W], pyy[W], pzz[W], pxy[W], pxz[W], pyz[W];
+  if constexpr (needPi) {
+    VEL_LANES { pxx[w] = 0; pyy[w] = 0; pzz[w] = 0; pxy[w] = 0; pxz[w] = 0; pyz[w] = 0; }
+    staticFor<Q>([&]<int i>() {
+      constexpr Real cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
+      constexpr Real wi = L::w[i];
+      if constexpr (cx != 0 || cy != 0 || cz != 0) {
+        VEL_LANES {
+          const Real cu = cx * ux[w] + cy * uy[w] + cz * uz[w];
+          const Real feq = wi * (drho[w] + rho[w] * (Real(3) * cu + Real(4.5) * cu * cu - usq[w]));
+          const Real fneq = f[i][w] - feq;
+          if constexpr (cx != 0) pxx[w] += fneq;
+          if constexpr (cy != 0) pyy[w] += fneq;
+          if constexpr (cz != 0) pzz[w] += fneq;
+          if constexpr (cx * cy != 0) pxy[w] += (cx * cy) * fneq;
+          if constexpr (cx * cz != 0) pxz[w] += (cx * cz) * fneq;
+          if constexpr (cy * cz != 0) pyz[w] += (cy * cz) * fneq;
+        }
+      }
+    });
+    // The rest population enters Pi only through its (zero) second moment;
+    // the c_i c_i sums above therefore already hold Pi^neq. Guo forcing adds
+    // -(u F + F u)/2 to it, which is removed here.
+    if constexpr (Forced) {
+      VEL_LANES {
+        pxx[w] += ux[w] * Fx[w];
+        pyy[w] += uy[w] * Fy[w];
+        pzz[w] += uz[w] * Fz[w];
+        pxy[w] += Real(0.5) * (ux[w] * Fy[w] + uy[w] * Fx[w]);
+        pxz[w] += Real(0.5) * (ux[w] * Fz[w] + uz[w] * Fx[w]);
+        pyz[w] += Real(0.5) * (uy[w] * Fz[w] + uz[w] * Fy[w]);
+      }
+    }
+  }
+
+  Real om[W], omm[W];
+  VEL_LANES {
+    if constexpr (LES) {
+      const Real pi2 = pxx[w] * pxx[w] + pyy[w] * pyy[w] + pzz[w] * pzz[w] +
+                       Real(2) * (pxy[w] * pxy[w] + pxz[w] * pxz[w] + pyz[w] * pyz[w]);
+      const Real tauEff = Real(0.5) * (k.tau + std::sqrt(k.tau * k.tau + k.lesFactor * std::sqrt(pi2) / rho[w]));
+      om[w] = Real(1) / tauEff;
+      if constexpr (M == CollisionModel::TRT) omm[w] = Real(1) / (k.magic / (tauEff - Real(0.5)) + Real(0.5));
+    } else {
+      om[w] = k.omega;
+      omm[w] = k.omegaMinus;
+    }
+  }
+
+  if constexpr (M == CollisionModel::TRT) {
+    // Each pair (i, opp i) is relaxed together: the symmetric part with
+    // omega+, the antisymmetric with omega-; i runs over one member of each
+    // pair so both results are written in place without a temporary.
+    staticFor<Q>([&]<int i>() {
+      constexpr int o = L::opposite[i];
+      if constexpr (i <= o) {
+        constexpr Real cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
+        constexpr Real wi = L::w[i];
+        VEL_LANES {
+          const Real cu = cx * ux[w] + cy * uy[w] + cz * uz[w];
+          const Real eqP = wi * (drho[w] + rho[w] * (Real(4.5) * cu * cu - usq[w]));
+          const Real eqM = wi * rho[w] * Real(3) * cu;
+          const Real fP = Real(0.5) * (f[i][w] + f[o][w]);
+          const Real fM = Real(0.5) * (f[i][w] - f[o][w]);
+          Real dP = -om[w] * (fP - eqP);
+          Real dM = -omm[w] * (fM - eqM);
+          if constexpr (Forced) {
+            const Real cF = cx * Fx[w] + cy * Fy[w] + cz * Fz[w];
+            const Real uF = ux[w] * Fx[w] + uy[w] * Fy[w] + uz[w] * Fz[w];
+            dP += (Real(1) - Real(0.5) * om[w]) * wi * (Real(9) * cu * cF - Real(3) * uF);
+            dM += (Real(1) - Real(0.5) * omm[w]) * wi * Real(3) * cF;
+          }
+          if constexpr (i == o) {
+            f[i][w] += dP;
+          } else {
+            f[i][w] += dP + dM;
+            f[o][w] += dP - dM;
+          }
+        }
+      }
+    });
+  } else {
+    staticFor<Q>([&]<int i>() {
+      constexpr Real cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
+      constexpr Real wi = L::w[i];
+      VEL_LANES {
+        const Real cu = cx * ux[w] + cy * uy[w] + cz * uz[w];
+        const Real feq = wi * (drho[w] + rho[w] * (Real(3) * cu + Real(4.5) * cu * cu - usq[w]));
+        Real v;
+        if constexpr (M == CollisionModel::Regularized) {
+          const Real qpi = (cx * cx - Real(1.0 / 3)) * pxx[w] + (cy * cy - Real(1.0 / 3)) * pyy[w] +
+                           (cz * cz - Real(1.0 / 3)) * pzz[w] +
+                           Real(2) * ((cx * cy) * pxy[w] + (cx * cz) * pxz[w] + (cy * cz) * pyz[w]);
+          v = feq + (Real(1) - om[w]) * Real(4.5) * wi * qpi;
+        } else {
+          v = f[i][w] - om[w] * (f[i][w] - feq);
+        }
+        if constexpr (Forced) {
+          const Real cF = cx * Fx[w] + cy * Fy[w] + cz * Fz[w];
+          const Real uF = ux[w] * Fx[w] + uy[w] * Fy[w] + uz[w] * Fz[w];
+          v += (Real(1) - Real(0.5) * om[w]) * wi * (Real(3) * (cF - uF) + Real(9) * cu * cF);
+        }
+        f[i][w] = v;
+      }
+    });
+  }
+}
+
+#undef VEL_LANES
+
+}  // namespace velarium::lbm

@@ -1,0 +1,14 @@
+#include "lbm/kernel/collision_model.hpp"
+
+namespace velarium::lbm {
+
+const char* toString(CollisionModel m) {
+  switch (m) {
+    case CollisionModel::BGK: return "bgk";
+    case CollisionModel::TRT: return "trt";
+    case CollisionModel::Regularized: return "regularized";
+  }
+  return "?";
+}
+
+}  // namespace velarium::lbm

@@ -1,0 +1,24 @@
+#pragma once
+// The collision operators the kernels are instantiated for, and their
+// run-time parameters in lattice units.
+#include <cstdint>
+
+namespace velarium::lbm {
+
+enum class CollisionModel : std::uint8_t {
+  BGK,          // single relaxation time
+  TRT,          // two relaxation times; the magic parameter fixes wall location
+  Regularized,  // BGK on the Hermite-projected non-equilibrium: stable at high Re
+};
+
+const char* toString(CollisionModel m);
+
+struct CollisionParams {
+  CollisionModel model = CollisionModel::TRT;
+  double tau = 0.8;              // molecular relaxation time (nu = (tau - 1/2)/3)
+  double magic = 3.0 / 16.0;     // TRT Lambda = (tau+ - 1/2)(tau- - 1/2)
+  bool les = false;              // Smagorinsky eddy viscosity from the local non-equilibrium stress
+  double smagorinsky = 0.14;     // C_s
+};
+
+}  // namespace velarium::lbm

@@ -1,0 +1,162 @@
+#pragma once
+// In-place streaming with the AA pattern (Bailey et al. 2009): an even step
+// reads and writes each cell's own populations (swapped to the opposite
+// slots); an odd step reads from and writes to the neighbours. Each value is
+// read once and written once per update at the same address, so a sweep moves
+// 2*Q*sizeof(Real) bytes per cell and needs no second lattice.
+//
+// Boundaries are link-wise rules applied in the odd step only: a link whose
+// far end is not fluid is redirected into the cell's own opposite slot, which
+// is free because its usual writer is that non-fluid cell.
+//   Wall      f_ib = f_i                               (halfway bounce-back)
+//   Velocity  f_ib = f_i - 6 w_i (c_i . u_b)           (moving wall / inlet, rho_0 = 1)
+//   Pressure  f_ib = -f_i + 2 w_i [rho_b (1 + 4.5 (c_i.u)^2 - 1.5 u^2) - 1]  (anti-bounce-back)
+// Rows whose 3x3 neighbourhood is all fluid take the vectorized bulk path.
+#include "lbm/block.hpp"
+#include "lbm/kernel/collide.hpp"
+
+namespace velarium::lbm {
+
+template <class L>
+constexpr std::ptrdiff_t linkOffset(const BlockShape& s, int i) {
+  return s.offset(L::c[i][0], L::c[i][1], L::c[i][2]);
+}
+
+// Boundary arrays: for Velocity cells (ux,uy,uz) is the wall velocity, for
+// Pressure cells rho is the prescribed density; fluid cells next to a
+// pressure boundary keep their own last velocity there for the rule above.
+template <class Real>
+struct BoundaryView {
+  Real *ux = nullptr, *uy = nullptr, *uz = nullptr, *rho = nullptr;
+  BoundaryView() = default;
+  BoundaryView(Block<Real>& b, std::size_t cells) {
+    if (b.boundary.empty()) return;
+    ux = b.boundary.data();
+    uy = ux + cells;
+    uz = uy + cells;
+    rho = uz + cells;
+  }
+};
+
+// Incoming populations of one cell, for either parity, with boundary rules.
+template <class L, class Real, bool Odd>
+inline void loadCell(const Block<Real>& b, const BlockShape& s, std::ptrdiff_t x, Real* f,
+                     const BoundaryView<Real>& bv) {
+  const std::size_t cells = s.cells;
+  staticFor<L::Q>([&]<int i>() {
+    constexpr int o = L::opposite[i];
+    if constexpr (!Odd) {
+      f[i] = b.pop(i, cells)[x];
+    } else {
+      const std::ptrdiff_t src = x - linkOffset<L>(s, i);
+      switch (CellType(b.type[src])) {
+        case CellType::Fluid: f[i] = b.pop(o, cells)[src]; break;
+        case CellType::Wall: f[i] = b.pop(i, cells)[x]; break;
+        case CellType::Velocity: {
+          const Real cu = Real(L::c[i][0]) * bv.ux[src] + Real(L::c[i][1]) * bv.uy[src] + Real(L::c[i][2]) * bv.uz[src];
+          f[i] = b.pop(i, cells)[x] + Real(6 * L::w[i]) * cu;
+          break;
+        }
+        case CellType::Pressure: {
+          const Real ux = bv.ux[x], uy = bv.uy[x], uz = bv.uz[x];
+          const Real cu = Real(L::c[i][0]) * ux + Real(L::c[i][1]) * uy + Real(L::c[i][2]) * uz;
+          const Real usq = ux * ux + uy * uy + uz * uz;
+          f[i] = -b.pop(i, cells)[x] +
+                 Real(2 * L::w[i]) * (bv.rho[src] * (Real(1) + Real(4.5) * cu * cu - Real(1.5) * usq) - Real(1));
+          break;
+        }
+      }
+    }
+  });
+}
+
+template <class L, class Real, bool Odd>
+inline void storeCell(Block<Real>& b, const BlockShape& s, std::ptrdiff_t x, const Real* f,
+                      const BoundaryView<Real>& bv, Real ux, Real uy, Real uz) {
+  const std::size_t cells = s.cells;
+  staticFor<L::Q>([&]<int i>() {
+    constexpr int o = L::opposite[i];
+    if constexpr (!Odd) {
+      b.pop(o, cells)[x] = f[i];
+    } else {
+      const std::ptrdiff_t dst = x + linkOffset<L>(s, i);
+      switch (CellType(b.type[dst])) {
+        case CellType::Fluid: b.pop(i, cells)[dst] = f[i]; break;
+        case CellType::Wall: b.pop(o, cells)[x] = f[i]; break;
+        case CellType::Velocity: {
+          const Real cu = Real(L::c[i][0]) * bv.ux[dst] + Real(L::c[i][1]) * bv.uy[dst] + Real(L::c[i][2]) * bv.uz[dst];
+          b.pop(o, cells)[x] = f[i] - Real(6 * L::w[i]) * cu;
+          break;
+        }
+        case CellType::Pressure: {
+          const Real cu = Real(L::c[i][0]) * ux + Real(L::c[i][1]) * uy + Real(L::c[i][2]) * uz;
+          const Real usq = ux * ux + uy * uy + uz * uz;
+          b.pop(o, cells)[x] =
+              -f[i] + Real(2 * L::w[i]) * (bv.rho[dst] * (Real(1) + Real(4.5) * cu * cu - Real(1.5) * usq) - Real(1));
+          break;
+        }
+      }
+    }
+  });
+}
+
+template <class Real>
+constexpr int simdLanes() { return 64 / int(sizeof(Real)); }
+
+// Updates all interior rows of plane z of one block.
+template <class L, class Real, CollisionModel M, bool LES, bool Forced, bool Odd>
+__attribute__((flatten)) void updatePlane(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k, int z) {
+  constexpr int Q = L::Q;
+  constexpr int W = simdLanes<Real>();
+  const std::size_t cells = s.cells;
+  const int n = s.n;
+  Real* __restrict pops[Q];
+  for (int i = 0; i < Q; ++i) pops[i] = b.pop(i, cells);
+  const Real* fx = Forced ? b.force.data() : nullptr;
+  const Real* fy = Forced ? fx + cells : nullptr;
+  const Real* fz = Forced ? fy + cells : nullptr;
+  BoundaryView<Real> bv(b, cells);
+
+  for (int y = 1; y <= n; ++y) {
+    const std::ptrdiff_t row = s.index(1, y, z);
+    const bool bulk = b.bulkRow[std::size_t(z - 1) * n + (y - 1)];
+    int x = 0;
+    if (bulk) {
+      for (; x + W <= n; x += W) {
+        const std::ptrdiff_t base = row + x;
+        Real f[Q][W];
+        staticFor<Q>([&]<int i>() {
+          const Real* __restrict src = Odd ? pops[L::opposite[i]] + base - linkOffset<L>(s, i) : pops[i] + base;
+#pragma GCC ivdep
+          for (int w = 0; w < W; ++w) f[i][w] = src[w];
+        });
+        collideChunk<L, Real, W, M, LES, Forced>(f, Forced ? fx + base : nullptr, Forced ? fy + base : nullptr,
+                                                 Forced ? fz + base : nullptr, k, nullptr, nullptr, nullptr,
+                                                 nullptr);
+        staticFor<Q>([&]<int i>() {
+          Real* __restrict dst = Odd ? pops[i] + base + linkOffset<L>(s, i) : pops[L::opposite[i]] + base;
+#pragma GCC ivdep
+          for (int w = 0; w < W; ++w) dst[w] = f[i][w];
+        });
+      }
+    }
+    // Remainder of a bulk row, or every cell of a row near a boundary.
+    for (; x < n; ++x) {
+      const std::ptrdiff_t cell = row + x;
+      if (CellType(b.type[cell]) != CellType::Fluid) continue;
+      Real f[Q][1];
+      Real fl[Q];
+      loadCell<L, Real, Odd>(b, s, cell, fl, bv);
+      for (int i = 0; i < Q; ++i) f[i][0] = fl[i];
+      Real rho, ux, uy, uz;
+      collideChunk<L, Real, 1, M, LES, Forced>(f, Forced ? fx + cell : nullptr, Forced ? fy + cell : nullptr,
+                                               Forced ? fz + cell : nullptr, k, &rho, &ux, &uy, &uz);
+      for (int i = 0; i < Q; ++i) fl[i] = f[i][0];
+      storeCell<L, Real, Odd>(b, s, cell, fl, bv, ux, uy, uz);
+      // A fluid cell keeps its velocity for a neighbouring pressure boundary.
+      if (bv.ux) { bv.ux[cell] = ux; bv.uy[cell] = uy; bv.uz[cell] = uz; }
+    }
+  }
+}
+
+}  // namespace velarium::lbm
