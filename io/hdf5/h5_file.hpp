@@ -8,7 +8,9 @@
 // A created file is written under NAME.tmp.<pid> and renamed on close(); if
 // the object dies without close() (an exception), the temporary is removed.
 // HDF5's own error printing is switched off: failures throw
-// std::runtime_error naming the file and the object.
+// std::runtime_error naming the file and the object. Closing is collective
+// too (also in the destructor): an error must unwind on all ranks, or on
+// none (then MPI_Abort), never on one rank alone.
 #include <hdf5.h>
 #include <mpi.h>
 
