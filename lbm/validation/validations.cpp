@@ -1,8 +1,22 @@
 #include "lbm/validation/validations.hpp"
 
+#include "lbm/validation/checks.hpp"
+
 namespace velarium::lbm {
 
 // Each entry names a check that lives beside it in this folder.
-std::vector<io::Validation> validations() { return {}; }
+std::vector<io::Validation> validations() {
+  using namespace validation;
+  return {
+      {"poiseuille", "force-driven channel, D3Q19/D3Q27, double/float: L2 error vs parabola and its order",
+       poiseuille},
+      {"taylor-green", "2D Taylor-Green vortex: decay rate vs 2 nu k^2 and its order (diffusive scaling)",
+       taylorGreen},
+      {"parallel-identity", "walls, inlet, outlet, obstacle, sparse blocks: ranks and threads give the same field",
+       parallelIdentity},
+      {"conservation", "mass in a closed box, momentum in a periodic box, Galilean shift of a shear wave",
+       conservation},
+  };
+}
 
 }  // namespace velarium::lbm

@@ -1,0 +1,21 @@
+#pragma once
+// The lbm validations, one per source file in this folder. Each returns one
+// record per checked quantity; `full` runs finer resolutions.
+#include "io/validation.hpp"
+
+#include <vector>
+
+namespace velarium::lbm::validation {
+
+// Force-driven channel between halfway bounce-back walls vs the parabola.
+std::vector<io::CheckResult> poiseuille(const io::ValidationOptions& options);
+// Decaying 2D Taylor-Green vortex in a periodic slab vs exp(-2 nu k^2 t).
+std::vector<io::CheckResult> taylorGreen(const io::ValidationOptions& options);
+// Lid-driven cavity, Re = 100, u on the vertical centreline vs Ghia et al. (1982).
+std::vector<io::CheckResult> cavityGhia(const io::ValidationOptions& options);
+// The same case on the given ranks and on one rank, on 1 and 2 threads.
+std::vector<io::CheckResult> parallelIdentity(const io::ValidationOptions& options);
+// Mass in a closed box, momentum in a periodic one, Galilean shift of a shear wave.
+std::vector<io::CheckResult> conservation(const io::ValidationOptions& options);
+
+}  // namespace velarium::lbm::validation

@@ -1,0 +1,3 @@
+#include "run_validation.hpp"
+
+TEST(LbmValidation, Conservation) { velarium::lbm::test::expectValidationPasses("conservation"); }

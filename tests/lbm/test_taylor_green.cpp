@@ -1,0 +1,3 @@
+#include "run_validation.hpp"
+
+TEST(LbmValidation, TaylorGreen) { velarium::lbm::test::expectValidationPasses("taylor-green"); }
