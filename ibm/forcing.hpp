@@ -1,0 +1,66 @@
+#pragma once
+// Multi-direct forcing (Wang, Fan & Luo 2008, here with Guo's half-force
+// velocity): per fluid step, the velocity u* the fluid would have without the
+// immersed boundary is interpolated at the markers, a force density
+// F = 2 rho (U - u) is spread that brings it to the marker velocity U, the
+// grid velocity is corrected by f / (2 rho), and the loop repeats k times so
+// neighbouring markers stop undoing each other. The accumulated force is
+// added to fluid.force() for the Guo kernel.
+//
+// Usage per step: fluid.clearForces(); add body forces; forcing.apply(fluid,
+// markers); fluid.step(). The forcing adds to whatever force is already there
+// and counts its half-shift in u*, so body forces and the IB combine exactly.
+//
+// Kernel weights are renormalized over the fluid cells of each support (the
+// rest is wall, or no block): near a wall a marker keeps a consistent
+// interpolation, and the spread force sums to the Lagrangian one to round-off.
+#include "ibm/kernels/kernel.hpp"
+#include "ibm/markers.hpp"
+#include "ibm/support.hpp"
+#include "lbm/fluid.hpp"
+
+#include <array>
+
+namespace velarium::ibm {
+
+struct ForcingParams {
+  KernelType kernel = KernelType::Peskin4;
+  int iterations = 4;  // forcing iterations per step (>= 1)
+};
+
+struct ForcingReport {
+  double slipBefore = 0;    // max |U - u*| over markers before forcing (lattice velocity)
+  double slipMax = 0;       // max |U - u| after the k iterations
+  double slipRms = 0;       // rms |U - u| after the k iterations
+  std::array<double, 3> lagrangianForce{0, 0, 0};  // sum of force * area: the force on the fluid
+  std::array<double, 3> eulerianForce{0, 0, 0};    // sum of the spread cell forces, all ranks
+};
+
+template <class L, class Real>
+class Forcing {
+ public:
+  Forcing(const lbm::Domain& domain, ForcingParams params);
+  const ForcingParams& params() const { return params_; }
+
+  // Sets markers.force and adds the spread force to fluid.force(). Collective.
+  ForcingReport apply(lbm::Fluid<L, Real>& fluid, Markers& markers);
+
+ private:
+  ForcingParams params_;
+  SupportBuilder builder_;
+};
+
+// Rho and velocity (with the half-shift of the force already in the block's
+// force array) of local cells, at the fluid's current parity.
+template <class L, class Real>
+void cellMoments(lbm::Fluid<L, Real>& fluid, const std::vector<Support::Cell>& cells, std::vector<double>& rho,
+                 std::vector<std::array<double, 3>>* u);
+
+template <class L, class Real>
+std::vector<const std::uint8_t*> cellTypes(const lbm::Fluid<L, Real>& fluid) {
+  std::vector<const std::uint8_t*> t;
+  for (const auto& b : fluid.blocks()) t.push_back(b.type.data());
+  return t;
+}
+
+}  // namespace velarium::ibm

@@ -1,0 +1,117 @@
+// Multi-direct forcing on a tilted plate that crosses block (and, on two
+// ranks, rank) boundaries and touches a wall: the spread Eulerian force
+// equals the Lagrangian force to round-off, the slip drops with the
+// iterations, and one and two ranks give bitwise the same result.
+#include "ibm/forcing.hpp"
+#include "lbm/lattice.hpp"
+
+#include <gtest/gtest.h>
+#include <mpi.h>
+
+#include <cmath>
+#include <cstring>
+#include <map>
+
+using namespace velarium;
+using L = lbm::D3Q19;
+
+namespace {
+
+const lbm::DomainSpec kSpec{{2, 2, 2}, 8, {true, false, true}};
+
+lbm::Geometry channel() {
+  return {[](const std::array<long, 3>&) { return lbm::CellType::Fluid; }, {}};
+}
+
+// A plate tilted in x-y and x-z, reaching from near the wall y = 0 across
+// the block faces at 8 in every axis.
+ibm::Surface tiltedPlate() {
+  ibm::Surface s;
+  s.nodes = {{6.3, 0.4, 3.1}, {9.7, 0.9, 4.2}, {10.4, 13.1, 12.7}, {6.9, 12.2, 11.9}};
+  s.quads = {{0, 1, 2, 3}};
+  s.velocities.assign(4, {0.01, -0.005, 0.002});
+  return s;
+}
+
+void initFlow(lbm::Fluid<L, double>& fluid) {
+  fluid.initialize([](const std::array<long, 3>& c, double& rho, std::array<double, 3>& u) {
+    const double y = c[1] + 0.5;
+    rho = 1 + 0.001 * std::sin(0.4 * c[0]);
+    u = {0.03 * y * (16 - y) / 64, 0.005 * std::cos(0.3 * c[2]), 0.004 * std::sin(0.5 * c[0])};
+  });
+}
+
+struct Result {
+  ibm::ForcingReport report;
+  std::vector<std::array<double, 3>> markerForce;
+  std::map<std::pair<int, long>, std::array<double, 3>> cellForce;  // (global block, index) on this rank
+};
+
+Result run(MPI_Comm comm, int iterations, int steps = 1) {
+  lbm::Domain domain(kSpec, comm);
+  lbm::Fluid<L, double> fluid(domain, {}, channel());
+  initFlow(fluid);
+  ibm::Forcing<L, double> forcing(domain, {ibm::KernelType::Peskin4, iterations});
+  ibm::Surface surface = tiltedPlate();
+  ibm::Markers markers(surface, 0.7);
+  Result r;
+  for (int t = 0; t < steps; ++t) {
+    fluid.clearForces();
+    r.report = forcing.apply(fluid, markers);
+    if (t + 1 < steps) fluid.step();
+  }
+  r.markerForce = markers.force;
+  for (std::size_t lb = 0; lb < fluid.blocks().size(); ++lb) {
+    const auto& b = fluid.blocks()[lb];
+    if (b.force.empty()) continue;
+    const std::size_t cells = fluid.shape().cells;
+    for (std::size_t i = 0; i < cells; ++i)
+      if (b.force[i] != 0 || b.force[cells + i] != 0 || b.force[2 * cells + i] != 0)
+        r.cellForce[{b.globalId, long(i)}] = {b.force[i], b.force[cells + i], b.force[2 * cells + i]};
+  }
+  return r;
+}
+
+}  // namespace
+
+TEST(Forcing, EulerianEqualsLagrangian) {
+  const Result r = run(MPI_COMM_WORLD, 4);
+  const auto& rep = r.report;
+  const double scale = std::hypot(rep.lagrangianForce[0], rep.lagrangianForce[1], rep.lagrangianForce[2]);
+  ASSERT_GT(scale, 0);
+  for (int d = 0; d < 3; ++d) EXPECT_LE(std::abs(rep.eulerianForce[d] - rep.lagrangianForce[d]) / scale, 1e-12);
+}
+
+TEST(Forcing, SlipFallsWithIterations) {
+  double previous = 1e9, rms = 0;
+  for (int k : {1, 2, 4, 8, 16}) {
+    const auto rep = run(MPI_COMM_WORLD, k).report;
+    EXPECT_LT(rep.slipMax, previous) << k << " iterations";
+    previous = rep.slipMax;
+    rms = rep.slipRms;
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    if (rank == 0)
+      std::printf("k = %2d: slip before %.3e, after max %.3e rms %.3e\n", k, rep.slipBefore, rep.slipMax, rep.slipRms);
+  }
+  // The slip is smooth away from the plate's rim; there the sheet of
+  // markers denser than the grid converges slowest, so ask the rms.
+  EXPECT_LT(rms, 0.1 * run(MPI_COMM_WORLD, 1).report.slipBefore);
+}
+
+// Several steps so the fluid carries the forcing into later steps too.
+TEST(Forcing, OneAndTwoRanksBitwiseIdentical) {
+  const Result world = run(MPI_COMM_WORLD, 3, 4);
+  const Result self = run(MPI_COMM_SELF, 3, 4);
+  ASSERT_EQ(world.markerForce.size(), self.markerForce.size());
+  EXPECT_EQ(0, std::memcmp(world.markerForce.data(), self.markerForce.data(),
+                           world.markerForce.size() * sizeof(world.markerForce[0])));
+  EXPECT_EQ(0, std::memcmp(&world.report.slipMax, &self.report.slipMax, sizeof(double)));
+  // Every cell force this rank owns in the distributed run matches the
+  // single-rank run exactly.
+  for (const auto& [key, f] : world.cellForce) {
+    const auto it = self.cellForce.find(key);
+    ASSERT_NE(it, self.cellForce.end());
+    EXPECT_EQ(0, std::memcmp(f.data(), it->second.data(), sizeof(f)));
+  }
+}
