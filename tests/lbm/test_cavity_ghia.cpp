@@ -1,0 +1,3 @@
+#include "run_validation.hpp"
+
+TEST(LbmValidation, CavityGhia) { velarium::lbm::test::expectValidationPasses("cavity-ghia"); }
