@@ -1,0 +1,2 @@
+velarium_test(membrane_elements SOURCES test_tangents.cpp test_patch.cpp test_dynamics.cpp test_wrinkling.cpp LIBS velarium_membrane velarium_test_main)
+velarium_test(membrane_validation SOURCES test_validations.cpp LIBS velarium_membrane velarium_test_main)
