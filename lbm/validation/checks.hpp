@@ -13,6 +13,8 @@ std::vector<io::CheckResult> poiseuille(const io::ValidationOptions& options);
 std::vector<io::CheckResult> taylorGreen(const io::ValidationOptions& options);
 // Lid-driven cavity, Re = 100, u on the vertical centreline vs Ghia et al. (1982).
 std::vector<io::CheckResult> cavityGhia(const io::ValidationOptions& options);
+// Parabolic velocity inlet to pressure outlet: flux, profile, pressure drop.
+std::vector<io::CheckResult> channelInletOutlet(const io::ValidationOptions& options);
 // The same case on the given ranks and on one rank, on 1 and 2 threads.
 std::vector<io::CheckResult> parallelIdentity(const io::ValidationOptions& options);
 // Mass in a closed box, momentum in a periodic one, Galilean shift of a shear wave.

@@ -115,7 +115,7 @@ Wave shearWave(double U0, MPI_Comm comm) {
   };
   const double nu = (cp.tau - 0.5) / 3;
   const long steps = long(1.0 / (nu * k * k)) / 2 * 2;
-  double a0, p0, a1, p1;
+  double a0 = 0, p0 = 0, a1 = 0, p1 = 0;
   mode(a0, p0);
   // Follow the phase in small steps so it can be unwrapped.
   double travelled = 0, previous = p0;

@@ -12,6 +12,8 @@ std::vector<io::Validation> validations() {
        poiseuille},
       {"taylor-green", "2D Taylor-Green vortex: decay rate vs 2 nu k^2 and its order (diffusive scaling)",
        taylorGreen},
+      {"channel-inlet-outlet", "velocity inlet to pressure outlet: section flux, profile, pressure gradient",
+       channelInletOutlet},
       {"cavity-ghia", "lid-driven cavity Re=100: centreline u vs Ghia, Ghia & Shin (1982) Table I", cavityGhia},
       {"parallel-identity", "walls, inlet, outlet, obstacle, sparse blocks: ranks and threads give the same field",
        parallelIdentity},

@@ -3,6 +3,9 @@
 // The `--full` versions (finer resolutions, longer runs): label long.
 TEST(LbmValidationFull, Poiseuille) { velarium::lbm::test::expectValidationPasses("poiseuille", true); }
 TEST(LbmValidationFull, TaylorGreen) { velarium::lbm::test::expectValidationPasses("taylor-green", true); }
+TEST(LbmValidationFull, ChannelInletOutlet) {
+  velarium::lbm::test::expectValidationPasses("channel-inlet-outlet", true);
+}
 TEST(LbmValidationFull, CavityGhia) { velarium::lbm::test::expectValidationPasses("cavity-ghia", true); }
 TEST(LbmValidationFull, ParallelIdentity) { velarium::lbm::test::expectValidationPasses("parallel-identity", true); }
 TEST(LbmValidationFull, Conservation) { velarium::lbm::test::expectValidationPasses("conservation", true); }

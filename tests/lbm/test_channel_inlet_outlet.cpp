@@ -1,0 +1,3 @@
+#include "run_validation.hpp"
+
+TEST(LbmValidation, ChannelInletOutlet) { velarium::lbm::test::expectValidationPasses("channel-inlet-outlet"); }
