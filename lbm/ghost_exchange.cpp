@@ -58,6 +58,27 @@ template <class L, class Real>
 GhostExchange<L, Real>::GhostExchange(const Domain& domain, const BlockShape& shape,
                                       const std::vector<int>& localIndexOfGlobal)
     : domain_(domain), shape_(shape), dirs_(neighbourDirections()) {
+  const int n = shape_.n;
+  for (const auto& o : dirs_) {
+    std::vector<Run> runs;
+    std::size_t size = 0;
+    for (int j = 0; j < L::Q; ++j) {
+      if (!crosses<L>(j, o)) continue;
+      const Box box = ghostBox<L>(n, o, j);
+      const int len = box.hi[0] - box.lo[0] + 1;
+      if (len <= 0) continue;
+      const std::size_t popBase = std::size_t(j) * shape_.cells;
+      for (int z = box.lo[2]; z <= box.hi[2]; ++z)
+        for (int y = box.lo[1]; y <= box.hi[1]; ++y) {
+          const auto g = shape_.index(box.lo[0], y, z);
+          const auto l = shape_.index(box.lo[0] - o[0] * n, y - o[1] * n, z - o[2] * n);
+          runs.push_back({popBase + std::size_t(g), popBase + std::size_t(l), len});
+          size += std::size_t(len);
+        }
+    }
+    runs_.push_back(std::move(runs));
+    segmentSize_.push_back(size);
+  }
   const int me = domain.rank();
   std::map<int, Peer> peers;
   // Each (B, o) pair with an allocated N is one link.
@@ -89,14 +110,6 @@ GhostExchange<L, Real>::GhostExchange(const Domain& domain, const BlockShape& sh
 }
 
 template <class L, class Real>
-std::size_t GhostExchange<L, Real>::segmentSize(int dir) const {
-  std::size_t s = 0;
-  for (int j = 0; j < L::Q; ++j)
-    if (crosses<L>(j, dirs_[dir])) s += std::size_t(ghostBox<L>(shape_.n, dirs_[dir], j).volume());
-  return s;
-}
-
-template <class L, class Real>
 std::size_t GhostExchange<L, Real>::bytesPerExchange() const {
   std::size_t s = 0;
   for (const auto& k : local_) s += segmentSize(k.dir);
@@ -106,32 +119,26 @@ std::size_t GhostExchange<L, Real>::bytesPerExchange() const {
   return s * sizeof(Real);
 }
 
-// Walks the cells of block b's ghost region `dir` (ToBuffer: b is the ghost
-// side) or of the matching layer (b is the neighbour side), copying between
-// the block and buf. write=true copies buf -> block.
 template <class L, class Real>
-template <bool GhostSide>
-std::size_t GhostExchange<L, Real>::packGhost(Block<Real>& b, int dir, Real* buf, bool write) {
-  const auto& o = dirs_[dir];
-  const int n = shape_.n;
+std::size_t GhostExchange<L, Real>::pack(const Block<Real>& b, int dir, bool ghostSide, Real* buf) const {
+  const Real* f = b.f.data();
   std::size_t k = 0;
-  for (int j = 0; j < L::Q; ++j) {
-    if (!crosses<L>(j, o)) continue;
-    Real* pop = b.pop(j, shape_.cells);
-    Box box = ghostBox<L>(n, o, j);
-    std::array<int, 3> shift{0, 0, 0};
-    if (!GhostSide)
-      for (int a = 0; a < 3; ++a) shift[a] = -o[a] * n;
-    for (int z = box.lo[2]; z <= box.hi[2]; ++z)
-      for (int y = box.lo[1]; y <= box.hi[1]; ++y) {
-        Real* p = pop + shape_.index(box.lo[0] + shift[0], y + shift[1], z + shift[2]);
-        const int len = box.hi[0] - box.lo[0] + 1;
-        if (write)
-          for (int x = 0; x < len; ++x) p[x] = buf[k + x];
-        else
-          for (int x = 0; x < len; ++x) buf[k + x] = p[x];
-        k += std::size_t(std::max(len, 0));
-      }
+  for (const Run& r : runs_[dir]) {
+    const Real* p = f + (ghostSide ? r.ghost : r.layer);
+    for (int x = 0; x < r.len; ++x) buf[k + x] = p[x];
+    k += std::size_t(r.len);
+  }
+  return k;
+}
+
+template <class L, class Real>
+std::size_t GhostExchange<L, Real>::unpack(Block<Real>& b, int dir, bool ghostSide, const Real* buf) const {
+  Real* f = b.f.data();
+  std::size_t k = 0;
+  for (const Run& r : runs_[dir]) {
+    Real* p = f + (ghostSide ? r.ghost : r.layer);
+    for (int x = 0; x < r.len; ++x) p[x] = buf[k + x];
+    k += std::size_t(r.len);
   }
   return k;
 }
@@ -153,28 +160,24 @@ void GhostExchange<L, Real>::run(std::vector<Block<Real>>& blocks, bool pull) {
     const auto& outgoing = pull ? p.layerHere : p.ghostHere;
     std::size_t off = 0;
     for (const auto& k : outgoing) {
-      if (pull) off += packGhost<false>(blocks[k.layerBlock], k.dir, p.sendBuf.data() + off, false);
-      else off += packGhost<true>(blocks[k.ghostBlock], k.dir, p.sendBuf.data() + off, false);
+      if (pull) off += pack(blocks[k.layerBlock], k.dir, false, p.sendBuf.data() + off);
+      else off += pack(blocks[k.ghostBlock], k.dir, true, p.sendBuf.data() + off);
     }
     reqs.emplace_back();
     MPI_Isend(p.sendBuf.data(), int(off), type, p.rank, tag, domain_.comm(), &reqs.back());
   }
-  // Local links while messages travel. Each (block, cell, slot) target is
-  // written by exactly one link, so links run in parallel.
-#pragma omp parallel
-  {
-    std::vector<Real> tmp;
-#pragma omp for schedule(dynamic, 4)
-    for (std::size_t i = 0; i < local_.size(); ++i) {
-      const Link& k = local_[i];
-      tmp.resize(segmentSize(k.dir));
-      if (pull) {
-        packGhost<false>(blocks[k.layerBlock], k.dir, tmp.data(), false);
-        packGhost<true>(blocks[k.ghostBlock], k.dir, tmp.data(), true);
-      } else {
-        packGhost<true>(blocks[k.ghostBlock], k.dir, tmp.data(), false);
-        packGhost<false>(blocks[k.layerBlock], k.dir, tmp.data(), true);
-      }
+  // Local links while messages travel.
+  // Each (block, cell, slot) target is written by exactly one link, so the
+  // links run in parallel; copies go run by run, with no buffer.
+#pragma omp parallel for schedule(dynamic, 8)
+  for (std::size_t i = 0; i < local_.size(); ++i) {
+    const Link& k = local_[i];
+    Real* ghost = blocks[k.ghostBlock].f.data();
+    Real* layer = blocks[k.layerBlock].f.data();
+    for (const Run& r : runs_[k.dir]) {
+      Real* dst = pull ? ghost + r.ghost : layer + r.layer;
+      const Real* src = pull ? layer + r.layer : ghost + r.ghost;
+      for (int x = 0; x < r.len; ++x) dst[x] = src[x];
     }
   }
   MPI_Waitall(int(reqs.size()), reqs.data(), MPI_STATUSES_IGNORE);
@@ -182,8 +185,8 @@ void GhostExchange<L, Real>::run(std::vector<Block<Real>>& blocks, bool pull) {
     const auto& incoming = pull ? p.ghostHere : p.layerHere;
     std::size_t off = 0;
     for (const auto& k : incoming) {
-      if (pull) off += packGhost<true>(blocks[k.ghostBlock], k.dir, p.recvBuf.data() + off, true);
-      else off += packGhost<false>(blocks[k.layerBlock], k.dir, p.recvBuf.data() + off, true);
+      if (pull) off += unpack(blocks[k.ghostBlock], k.dir, true, p.recvBuf.data() + off);
+      else off += unpack(blocks[k.layerBlock], k.dir, false, p.recvBuf.data() + off);
     }
   }
 }

@@ -40,14 +40,24 @@ class GhostExchange {
     std::vector<Real> sendBuf, recvBuf;
   };
 
+  // A contiguous x-run of one population: ghost-side and layer-side start
+  // indices within a block. The runs of a direction are the same for every
+  // block, so they are computed once.
+  struct Run {
+    std::size_t ghost, layer;
+    int len;
+  };
+
   void run(std::vector<Block<Real>>& blocks, bool pull);
-  template <bool ToBuffer>
-  std::size_t packGhost(Block<Real>& b, int dir, Real* buf, bool write);
-  std::size_t segmentSize(int dir) const;
+  std::size_t pack(const Block<Real>& b, int dir, bool ghostSide, Real* buf) const;
+  std::size_t unpack(Block<Real>& b, int dir, bool ghostSide, const Real* buf) const;
+  std::size_t segmentSize(int dir) const { return segmentSize_[dir]; }
 
   const Domain& domain_;
   BlockShape shape_;
   std::vector<std::array<int, 3>> dirs_;
+  std::vector<std::vector<Run>> runs_;  // per direction
+  std::vector<std::size_t> segmentSize_;
   std::vector<Link> local_;
   std::vector<Peer> peers_;
 };

@@ -1,0 +1,36 @@
+#pragma once
+// The fluid part of a case, validated and in SI, as lbm/ needs it to build
+// a solver. Read from the case file by readFluidCase (fluid_schema.hpp).
+#include "lbm/kernel/collision_model.hpp"
+#include "lbm/units.hpp"
+
+#include <array>
+#include <string>
+
+namespace velarium::lbm {
+
+enum class FaceType { Wall, Periodic, Velocity, Pressure };
+enum class Profile { Uniform, Parabolic };
+
+struct FaceBoundary {
+  FaceType type = FaceType::Wall;
+  std::array<double, 3> velocity{0, 0, 0};  // m/s (Velocity: wall or inlet velocity, profile maximum)
+  Profile profile = Profile::Uniform;
+  double pressure = 0;                       // Pa gauge (Pressure)
+};
+
+struct FluidCase {
+  std::string lattice = "D3Q19";
+  std::string precision = "double";
+  CollisionParams collision;
+  UnitsInput unitsInput;
+  int blockSize = 16;
+  std::array<double, 3> min{0, 0, 0}, max{1, 1, 1};  // m
+  std::array<int, 3> cells{0, 0, 0};                 // per axis (multiple of blockSize)
+  std::array<FaceBoundary, 6> faces;                 // x_min, x_max, y_min, y_max, z_min, z_max
+  std::array<double, 3> initialVelocity{0, 0, 0};    // m/s
+  std::array<double, 3> bodyForce{0, 0, 0};          // N/m^3 on every fluid cell
+  Units units() const { return Units(unitsInput); }
+};
+
+}  // namespace velarium::lbm

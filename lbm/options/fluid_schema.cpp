@@ -1,0 +1,124 @@
+#include "lbm/options/fluid_schema.hpp"
+
+#include <cmath>
+#include <cstdio>
+
+namespace velarium::lbm {
+
+namespace {
+const char* kFaces[6] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
+}
+
+void declareFluidSchema(io::Schema& schema) {
+  auto& f = schema.section("fluid", "Lattice-Boltzmann fluid: physical properties and numerics");
+  f.real("dx", "m", "cell edge length").required().greaterThan(0);
+  f.real("viscosity", "m^2/s", "kinematic viscosity (air: 1.5e-5)").defaultValue(1.5e-5).greaterThan(0);
+  f.real("density", "kg/m^3", "density (air: 1.2)").defaultValue(1.2).greaterThan(0);
+  f.real("reference_velocity", "m/s", "largest velocity expected; sets the time step with `mach`")
+      .required()
+      .greaterThan(0);
+  f.real("mach", "-", "lattice Mach number of reference_velocity (ignored when dt is given)")
+      .defaultValue(0.1)
+      .greaterThan(0)
+      .atMost(0.2);
+  f.real("dt", "s", "time step; when absent it follows from mach").greaterThan(0);
+  f.choice("lattice", {"D3Q19", "D3Q27"}, "velocity set").defaultValue("D3Q19");
+  f.choice("precision", {"double", "float"}, "real type of the populations").defaultValue("double");
+  f.choice("collision", {"bgk", "trt", "regularized"},
+           "collision model; regularized stays stable at high Reynolds number")
+      .defaultValue("trt");
+  f.real("trt_magic", "-", "TRT magic parameter Lambda (3/16 puts halfway walls exactly)")
+      .defaultValue(3.0 / 16.0)
+      .greaterThan(0);
+  f.boolean("les", "Smagorinsky eddy viscosity from the local non-equilibrium stress").defaultValue(false);
+  f.real("smagorinsky", "-", "Smagorinsky constant C_s").defaultValue(0.14).atLeast(0).atMost(0.5);
+  f.integer("block_size", "cells", "edge of the cubic blocks the domain is cut into").defaultValue(16).atLeast(4).atMost(256);
+  f.vector3("initial_velocity", "m/s", "uniform initial velocity").defaultValue(std::array<double, 3>{0, 0, 0});
+  f.vector3("body_force", "N/m^3", "uniform body force per unit volume (e.g. a pressure gradient)")
+      .defaultValue(std::array<double, 3>{0, 0, 0});
+
+  auto& d = schema.section("domain", "The box the fluid fills");
+  d.vector3("min", "m", "lower corner").required();
+  d.vector3("max", "m", "upper corner; each extent must be a whole number of blocks of block_size*dx").required();
+  for (const char* face : kFaces) {
+    auto& b = d.section(face, std::string("boundary at the ") + face + " face");
+    b.choice("type", {"wall", "periodic", "velocity", "pressure"},
+             "wall: no-slip; periodic: wraps to the opposite face; velocity: moving wall or inlet; pressure: outlet")
+        .defaultValue("wall");
+    b.vector3("velocity", "m/s", "wall or inlet velocity (the maximum for a parabolic profile)")
+        .defaultValue(std::array<double, 3>{0, 0, 0});
+    b.choice("profile", {"uniform", "parabolic"}, "inlet profile across the face's non-periodic directions")
+        .defaultValue("uniform");
+    b.real("pressure", "Pa", "gauge pressure p - p_ref of an outlet").defaultValue(0.0);
+  }
+}
+
+FluidCase readFluidCase(const io::Config& root) {
+  FluidCase c;
+  const io::Config f = root.section("fluid");
+  c.lattice = f.string("lattice");
+  c.precision = f.string("precision");
+  const std::string& col = f.string("collision");
+  c.collision.model = col == "bgk" ? CollisionModel::BGK : col == "trt" ? CollisionModel::TRT : CollisionModel::Regularized;
+  c.collision.magic = f.real("trt_magic");
+  c.collision.les = f.boolean("les");
+  c.collision.smagorinsky = f.real("smagorinsky");
+  c.blockSize = int(f.integer("block_size"));
+  c.initialVelocity = f.vector3("initial_velocity");
+  c.bodyForce = f.vector3("body_force");
+  c.unitsInput.dx = f.real("dx");
+  c.unitsInput.viscosity = f.real("viscosity");
+  c.unitsInput.density = f.real("density");
+  c.unitsInput.referenceVelocity = f.real("reference_velocity");
+  if (f.has("dt")) c.unitsInput.dt = f.real("dt");
+  else c.unitsInput.mach = f.real("mach");
+
+  const Units u = c.units();
+  if (auto p = u.machProblem()) f.fail(f.has("dt") ? "dt" : "mach", *p);
+  if (auto p = u.tauProblem(c.collision.model == CollisionModel::Regularized || c.collision.les))
+    f.fail(f.has("dt") ? "dt" : "dx", *p);
+  c.collision.tau = u.tau();
+
+  const io::Config d = root.section("domain");
+  c.min = d.vector3("min");
+  c.max = d.vector3("max");
+  const double dx = c.unitsInput.dx;
+  for (int a = 0; a < 3; ++a) {
+    const double extent = c.max[a] - c.min[a];
+    if (!(extent > 0)) d.fail("max", "must exceed domain.min on every axis");
+    const double cells = extent / dx;
+    const long rounded = std::lround(cells);
+    if (std::abs(cells - rounded) > 1e-6 * std::max(1.0, cells) || rounded % c.blockSize != 0) {
+      char buf[256];
+      std::snprintf(buf, sizeof buf,
+                    "extent %.6g m on axis %c is %.4g cells: it must be a whole multiple of "
+                    "fluid.block_size (%d) cells of fluid.dx (%.6g m)",
+                    extent, "xyz"[a], cells, c.blockSize, dx);
+      d.fail("max", buf);
+    }
+    c.cells[a] = int(rounded);
+  }
+  for (int i = 0; i < 6; ++i) {
+    const io::Config b = d.section(kFaces[i]);
+    FaceBoundary& fb = c.faces[i];
+    const std::string& t = b.string("type");
+    fb.type = t == "wall" ? FaceType::Wall : t == "periodic" ? FaceType::Periodic : t == "velocity" ? FaceType::Velocity : FaceType::Pressure;
+    fb.velocity = b.vector3("velocity");
+    fb.profile = b.string("profile") == "parabolic" ? Profile::Parabolic : Profile::Uniform;
+    fb.pressure = b.real("pressure");
+    const double speed = std::sqrt(fb.velocity[0] * fb.velocity[0] + fb.velocity[1] * fb.velocity[1] +
+                                   fb.velocity[2] * fb.velocity[2]);
+    if (fb.type == FaceType::Velocity && speed > c.unitsInput.referenceVelocity * (1 + 1e-9))
+      b.fail("velocity", "exceeds fluid.reference_velocity, which sets the time step: raise fluid.reference_velocity");
+  }
+  for (int a = 0; a < 3; ++a) {
+    const bool lo = c.faces[2 * a].type == FaceType::Periodic, hi = c.faces[2 * a + 1].type == FaceType::Periodic;
+    if (lo != hi)
+      d.section(kFaces[lo ? 2 * a + 1 : 2 * a])
+          .fail("type", std::string("must be periodic too: domain.") + kFaces[lo ? 2 * a : 2 * a + 1] +
+                            " is periodic, and periodicity pairs opposite faces");
+  }
+  return c;
+}
+
+}  // namespace velarium::lbm

@@ -1,0 +1,171 @@
+#include "lbm/solver/fluid_solver.hpp"
+
+#include "lbm/fluid.hpp"
+#include "lbm/lattice.hpp"
+#include "lbm/solver/case_geometry.hpp"
+
+#include <cmath>
+#include <limits>
+#include <span>
+#include <stdexcept>
+
+namespace velarium::lbm {
+
+namespace {
+
+template <class L, class Real>
+class CaseFluid final : public FluidSolver {
+ public:
+  CaseFluid(const FluidCase& c, MPI_Comm comm)
+      : case_(c), units_(c.units()), domain_(spec(c), comm), fluid_(domain_, c.collision, caseGeometry(c)) {
+    const auto u0 = c.initialVelocity;
+    const Units& units = units_;
+    fluid_.initialize([&](const std::array<long, 3>&, double& rho, std::array<double, 3>& u) {
+      rho = 1;
+      for (int k = 0; k < 3; ++k) u[k] = units.velocityToLattice(u0[k]);
+    });
+    const bool forced = c.bodyForce[0] != 0 || c.bodyForce[1] != 0 || c.bodyForce[2] != 0;
+    if (forced) {
+      for (std::size_t b = 0; b < fluid_.blocks().size(); ++b) {
+        Real* F = fluid_.force(int(b));
+        const std::size_t cells = fluid_.shape().cells;
+        for (int k = 0; k < 3; ++k)
+          std::fill(F + k * cells, F + (k + 1) * cells, Real(units_.forceDensityToLattice(c.bodyForce[k])));
+      }
+    }
+  }
+
+  void step() override { fluid_.step(); }
+  long steps() const override { return fluid_.time(); }
+  const Domain& domain() const override { return domain_; }
+  const Units& units() const override { return units_; }
+  const FluidCase& fluidCase() const override { return case_; }
+
+  FieldSnapshot fields() const override {
+    FieldSnapshot s;
+    const int n = fluid_.shape().n;
+    const std::size_t per = std::size_t(n) * n * n;
+    const auto& blocks = fluid_.blocks();
+    s.pressure.reserve(per * blocks.size());
+    s.velocity.reserve(3 * per * blocks.size());
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      const auto m = fluid_.macroscopic(int(b));
+      for (std::size_t k = 0; k < per; ++k) {
+        s.pressure.push_back(units_.pressureToSI(m.rho[k]));
+        s.velocity.push_back(units_.velocityToSI(m.ux[k]));
+        s.velocity.push_back(units_.velocityToSI(m.uy[k]));
+        s.velocity.push_back(units_.velocityToSI(m.uz[k]));
+      }
+      for (int z = 1; z <= n; ++z)
+        for (int y = 1; y <= n; ++y)
+          for (int x = 1; x <= n; ++x) s.cellType.push_back(blocks[b].type[fluid_.shape().index(x, y, z)]);
+      s.origins.push_back({case_.min[0] + blocks[b].coord[0] * n * units_.dx(),
+                           case_.min[1] + blocks[b].coord[1] * n * units_.dx(),
+                           case_.min[2] + blocks[b].coord[2] * n * units_.dx()});
+    }
+    return s;
+  }
+
+  std::array<double, 4> probe(const std::array<double, 3>& x) const override {
+    std::array<long, 3> cell{};
+    for (int a = 0; a < 3; ++a)
+      cell[a] = std::min<long>(case_.cells[a] - 1, std::max<long>(0, long(std::floor((x[a] - case_.min[a]) / units_.dx()))));
+    const int n = fluid_.shape().n;
+    std::array<double, 4> v{0, 0, 0, 0};
+    const auto& blocks = fluid_.blocks();
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      const auto& c = blocks[b].coord;
+      if (cell[0] / n != c[0] || cell[1] / n != c[1] || cell[2] / n != c[2]) continue;
+      const auto m = fluid_.macroscopic(int(b));
+      const std::size_t k = (std::size_t(cell[2] % n) * n + cell[1] % n) * n + cell[0] % n;
+      v = {units_.velocityToSI(m.ux[k]), units_.velocityToSI(m.uy[k]), units_.velocityToSI(m.uz[k]),
+           units_.pressureToSI(m.rho[k])};
+    }
+    std::array<double, 4> g{};
+    MPI_Allreduce(v.data(), g.data(), 4, MPI_DOUBLE, MPI_SUM, domain_.comm());
+    return g;
+  }
+
+  double maxLatticeSpeed() const override {
+    double worst = 0;
+    bool finite = true;
+    for (std::size_t b = 0; b < fluid_.blocks().size(); ++b) {
+      const auto m = fluid_.macroscopic(int(b));
+      for (std::size_t k = 0; k < m.ux.size(); ++k) {
+        const double s = m.ux[k] * m.ux[k] + m.uy[k] * m.uy[k] + m.uz[k] * m.uz[k];
+        if (!std::isfinite(s) || !std::isfinite(m.rho[k])) finite = false;
+        else worst = std::max(worst, s);
+      }
+    }
+    double local[2] = {std::sqrt(worst), finite ? 0.0 : 1.0}, global[2];
+    MPI_Allreduce(local, global, 2, MPI_DOUBLE, MPI_MAX, domain_.comm());
+    return global[1] > 0 ? std::numeric_limits<double>::quiet_NaN() : global[0];
+  }
+
+  void save(io::CheckpointWriter& out) const override {
+    std::vector<std::int64_t> ids;
+    std::vector<Real> pops, bnd;
+    const std::size_t cells = fluid_.shape().cells;
+    for (const auto& b : fluid_.blocks()) {
+      ids.push_back(b.globalId);
+      pops.insert(pops.end(), b.f.data(), b.f.data() + b.f.size());
+      if (b.boundary.empty()) bnd.insert(bnd.end(), 4 * cells, Real(0));
+      else bnd.insert(bnd.end(), b.boundary.data(), b.boundary.data() + b.boundary.size());
+    }
+    out.blockIds(ids);
+    out.blocks<Real>("fluid_populations", std::span<const Real>(pops), {std::uint64_t(L::Q * cells)});
+    out.blocks<Real>("fluid_boundary", std::span<const Real>(bnd), {std::uint64_t(4 * cells)});
+    const std::vector<std::int64_t> t{fluid_.time()};
+    out.replicated<std::int64_t>("fluid_time_step", std::span<const std::int64_t>(t));
+  }
+
+  void load(const io::CheckpointReader& in) override {
+    std::vector<std::int64_t> ids;
+    for (const auto& b : fluid_.blocks()) ids.push_back(b.globalId);
+    const auto pops = in.blocks<Real>("fluid_populations", ids);
+    const auto bnd = in.blocks<Real>("fluid_boundary", ids);
+    const std::size_t cells = fluid_.shape().cells;
+    if (pops.size() != ids.size() * L::Q * cells)
+      throw std::runtime_error("checkpoint was written with another lattice, precision or block size");
+    auto& blocks = fluid_.blocks();
+    for (std::size_t b = 0; b < blocks.size(); ++b) {
+      std::copy(pops.begin() + b * L::Q * cells, pops.begin() + (b + 1) * L::Q * cells, blocks[b].f.data());
+      if (!blocks[b].boundary.empty())
+        std::copy(bnd.begin() + b * 4 * cells, bnd.begin() + (b + 1) * 4 * cells, blocks[b].boundary.data());
+    }
+    fluid_.setTime(in.replicated<std::int64_t>("fluid_time_step").at(0));
+  }
+
+ private:
+  static DomainSpec spec(const FluidCase& c) {
+    DomainSpec s;
+    s.blockSize = c.blockSize;
+    for (int a = 0; a < 3; ++a) {
+      s.blocks[a] = c.cells[a] / c.blockSize;
+      s.periodic[a] = c.faces[2 * a].type == FaceType::Periodic;
+    }
+    return s;
+  }
+
+  FluidCase case_;
+  Units units_;
+  Domain domain_;
+  Fluid<L, Real> fluid_;
+};
+
+}  // namespace
+
+std::unique_ptr<FluidSolver> makeFluidSolver(const FluidCase& c, MPI_Comm comm) {
+  const bool dbl = c.precision == "double";
+  if (c.lattice == "D3Q19") {
+    if (dbl) return std::make_unique<CaseFluid<D3Q19, double>>(c, comm);
+    return std::make_unique<CaseFluid<D3Q19, float>>(c, comm);
+  }
+  if (c.lattice == "D3Q27") {
+    if (dbl) return std::make_unique<CaseFluid<D3Q27, double>>(c, comm);
+    return std::make_unique<CaseFluid<D3Q27, float>>(c, comm);
+  }
+  throw std::invalid_argument("unknown lattice " + c.lattice);
+}
+
+}  // namespace velarium::lbm

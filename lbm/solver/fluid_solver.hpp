@@ -1,0 +1,53 @@
+#pragma once
+// A fluid solver built from a case, with the lattice and precision chosen at
+// run time. The virtual calls are per step or per output, never per cell:
+// the kernels inside are the templated Fluid<L, Real>.
+#include "io/hdf5/checkpoint_reader.hpp"
+#include "io/hdf5/checkpoint_writer.hpp"
+#include "lbm/domain.hpp"
+#include "lbm/options/fluid_case.hpp"
+#include "lbm/units.hpp"
+
+#include <mpi.h>
+
+#include <array>
+#include <cstdint>
+#include <memory>
+#include <vector>
+
+namespace velarium::lbm {
+
+struct FieldSnapshot {
+  std::vector<double> pressure;       // Pa gauge, [local block][z][y][x]
+  std::vector<double> velocity;       // m/s, [local block][z][y][x][3]
+  std::vector<std::uint8_t> cellType; // CellType
+  std::vector<std::array<double, 3>> origins;  // m, one per local block
+};
+
+class FluidSolver {
+ public:
+  virtual ~FluidSolver() = default;
+
+  virtual void step() = 0;
+  virtual long steps() const = 0;  // time steps taken since t = 0
+  double time() const { return double(steps()) * units().dt(); }
+
+  virtual const Domain& domain() const = 0;
+  virtual const Units& units() const = 0;
+  virtual const FluidCase& fluidCase() const = 0;
+
+  virtual FieldSnapshot fields() const = 0;
+  // Velocity (m/s) and gauge pressure (Pa) of the cell holding x; collective.
+  virtual std::array<double, 4> probe(const std::array<double, 3>& x) const = 0;
+  // Largest lattice speed over all ranks, NaN if any cell is not finite: a
+  // lattice speed near c_s (0.577) means the run is diverging.
+  virtual double maxLatticeSpeed() const = 0;
+
+  // Whole state for checkpoints (bitwise restart) and in-memory snapshots.
+  virtual void save(io::CheckpointWriter& out) const = 0;
+  virtual void load(const io::CheckpointReader& in) = 0;
+};
+
+std::unique_ptr<FluidSolver> makeFluidSolver(const FluidCase& fluidCase, MPI_Comm comm);
+
+}  // namespace velarium::lbm

@@ -1,0 +1,24 @@
+# Contract tests of the command line: bad input is refused with exit code 2
+# and a one-line message naming the file and key; runs write their files;
+# restarts continue bitwise.
+set(_env "OMPI_ALLOW_RUN_AS_ROOT=1;OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1;OMP_NUM_THREADS=1")
+file(GLOB _bad CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bad_cases/*.yaml)
+foreach(case ${_bad})
+  get_filename_component(_name ${case} NAME_WE)
+  add_test(NAME app.refuses.${_name}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_refusal.sh $<TARGET_FILE:velarium> ${case})
+  set_tests_properties(app.refuses.${_name} PROPERTIES ENVIRONMENT "${_env}" LABELS "mpi1;contract" TIMEOUT 60)
+endforeach()
+
+add_test(NAME app.refuses.missing_file
+         COMMAND sh -c "\"$0\" check does_not_exist.yaml 2>&1 | grep -q does_not_exist.yaml; test $(\"$0\" check does_not_exist.yaml >/dev/null 2>&1; echo $?) -eq 2" $<TARGET_FILE:velarium>)
+set_tests_properties(app.refuses.missing_file PROPERTIES ENVIRONMENT "${_env}" LABELS "mpi1;contract")
+
+add_test(NAME app.run_and_restart
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/run_and_restart.sh $<TARGET_FILE:velarium>
+                 ${CMAKE_CURRENT_SOURCE_DIR}/small_channel.yaml ${CMAKE_CURRENT_BINARY_DIR}/restart)
+set_tests_properties(app.run_and_restart PROPERTIES ENVIRONMENT "${_env}" LABELS "mpi1;contract" TIMEOUT 300)
+
+add_test(NAME app.docs_up_to_date
+         COMMAND sh -c "\"$0\" schema | diff -u \"$1\" -" $<TARGET_FILE:velarium> ${PROJECT_SOURCE_DIR}/docs/config.md)
+set_tests_properties(app.docs_up_to_date PROPERTIES ENVIRONMENT "${_env}" LABELS "mpi1;contract")

@@ -1,0 +1,3 @@
+# expect: malformed_yaml.yaml
+case:
+  name: [unclosed
