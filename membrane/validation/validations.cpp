@@ -1,5 +1,6 @@
 #include "membrane/validation/validations.hpp"
 
+#include "membrane/formfinding/validation/catenoid.hpp"
 #include "membrane/validation/structural.hpp"
 
 namespace velarium::membrane {
@@ -13,6 +14,9 @@ std::vector<io::Validation> validations() {
       {"cable_frequency", "pretensioned cable, first natural frequency against f1 = sqrt(T/mu)/(2L)", cableFrequency},
       {"generalized_alpha", "1-DOF oscillator: period error, algorithmic damping (Chung & Hulbert 1993), order",
        generalizedAlphaOscillator},
+      // Form finding (membrane/formfinding).
+      {"catenoid", "URS form finding of a soap film between two rings against the catenoid a cosh(z/a)",
+       catenoidValidation},
   };
 }
 

@@ -11,3 +11,5 @@ set_tests_properties(membrane_formfinding PROPERTIES
 add_test(NAME membrane_formfinding_convergence COMMAND membrane_formfinding --gtest_filter=CatenoidLong.*)
 set_tests_properties(membrane_formfinding_convergence PROPERTIES LABELS "long;mpi1" TIMEOUT 600
   ENVIRONMENT "${VELARIUM_TEST_ENV}")
+velarium_test(membrane_formfinding_file SOURCES test_form_file.cpp LIBS velarium_membrane velarium_test_main
+  RANKS 1 2)
