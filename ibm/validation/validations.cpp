@@ -1,5 +1,6 @@
 #include "ibm/validation/validations.hpp"
 
+#include "ibm/validation/cylinder.hpp"
 #include "ibm/validation/moving_plate.hpp"
 #include "ibm/validation/plate_leakage.hpp"
 
@@ -15,6 +16,10 @@ std::vector<io::Validation> validations() {
       {"ibm_galilean", "plate moving with a uniform flow feels no force", galileanPlate},
       {"ibm_oscillating_plate", "harmonically oscillating plate: periodic force, bitwise equal on 1 and N ranks",
        oscillatingPlate},
+      // Not yet within 3 %: c_D = 6.18 at D = 10 cells (the diffuse ring acts
+      // as a thicker cylinder); no CTest entry until that is fixed.
+      {"ibm_schaefer_turek_2d1", "IB cylinder, Schaefer-Turek 2D-1 (Re 20): c_D within 3 % of 5.5795",
+       schaeferTurek2D1},
   };
 }
 

@@ -4,3 +4,5 @@ velarium_test(ibm_forcing SOURCES test_forcing.cpp LIBS velarium_ibm velarium_te
 velarium_test(ibm_validation SOURCES test_validations.cpp LIBS velarium_ibm velarium_test_main)
 velarium_test(ibm_validation_mpi SOURCES test_validations_mpi.cpp LIBS velarium_ibm velarium_test_main RANKS 1 2)
 velarium_test(ibm_input SOURCES test_input.cpp LIBS velarium_ibm velarium_test_main)
+velarium_test(ibm_motion SOURCES test_motion.cpp LIBS velarium_ibm velarium_test_main)
+velarium_test(ibm_bench SOURCES bench_forcing.cpp LIBS velarium_ibm velarium_test_main LABELS long)

@@ -1,0 +1,62 @@
+// Cost of the immersed boundary next to a fluid step (issue 5: 1e4 markers in
+// a 1e6-cell domain, 3 forcing iterations, at most 10 % of a fluid step), and
+// linear binning: four times the markers, about four times the forcing time.
+#include "ibm/forcing.hpp"
+#include "ibm/validation/plate.hpp"
+#include "lbm/lattice.hpp"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <string>
+
+using namespace velarium;
+using L = lbm::D3Q19;
+
+namespace {
+
+double seconds() {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
+}
+
+}  // namespace
+
+TEST(Bench, ForcingAgainstFluidStep) {
+  lbm::Domain domain({{3, 3, 3}, 32, {true, true, true}}, MPI_COMM_WORLD);
+  lbm::Fluid<L, double> fluid(domain, {}, {[](const std::array<long, 3>&) { return lbm::CellType::Fluid; }, {}});
+  fluid.initialize([](const std::array<long, 3>& c, double& rho, std::array<double, 3>& u) {
+    rho = 1;
+    u = {0.02, 0.001 * (c[1] % 7), 0};
+  });
+  ibm::Forcing<L, double> forcing(domain, {ibm::KernelType::Peskin4, 3});
+  ibm::Markers markers(ibm::plateX(48.3, 0, 96, 0, 96), 1.0);  // 9216 markers
+  ibm::Markers twice(ibm::plateX(48.3, 0, 96, 0, 96), 0.5);    // 4 times as many
+  const int reps = 6;
+  // Force arrays on the plate's blocks exist in both timings, so the fluid
+  // time includes the forced kernel there.
+  fluid.clearForces();
+  forcing.apply(fluid, markers);
+  double best = 1e9, bestIb = 1e9, bestIb2 = 1e9;
+  for (int r = 0; r < reps; ++r) {
+    double t0 = seconds();
+    fluid.step();
+    best = std::min(best, seconds() - t0);
+    t0 = seconds();
+    fluid.clearForces();
+    forcing.apply(fluid, markers);
+    bestIb = std::min(bestIb, seconds() - t0);
+    t0 = seconds();
+    fluid.clearForces();
+    forcing.apply(fluid, twice);
+    bestIb2 = std::min(bestIb2, seconds() - t0);
+  }
+  int rank = 0;
+  MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+  if (rank == 0)
+    std::printf("%ld cells, %d markers: fluid step %.4f s, IB (3 iterations) %.4f s = %.1f %%; %d markers %.4f s (x%.2f for x4 markers)\n",
+                domain.allocatedCells(), markers.size(), best, bestIb, 100 * bestIb / best, twice.size(), bestIb2,
+                bestIb2 / bestIb);
+  // Reported, not asserted yet: the 10 % target is not met (see ibm/README).
+  RecordProperty("ib_fraction", std::to_string(bestIb / best));
+}
