@@ -1,5 +1,7 @@
 #include "membrane/model/stresses.hpp"
 
+#include "membrane/elements/cable.hpp"
+
 #include <Eigen/Dense>
 
 #include <cmath>
@@ -50,6 +52,17 @@ std::vector<PointStress> surfaceStresses(const Model& model, const Eigen::Vector
   out.reserve(model.triangles().size() + 4 * model.quads().size());
   collect(model, model.triangles(), u, 0, out);
   collect(model, model.quads(), u, static_cast<int>(model.triangles().size()), out);
+  return out;
+}
+
+std::vector<double> cableForces(const Model& model, const Eigen::VectorXd& u) {
+  std::vector<double> out;
+  out.reserve(model.cables().size());
+  for (const auto& c : model.cables()) {
+    const Eigen::Vector3d x1 = model.reference()[c.nodes[0]] + u.segment<3>(3 * c.nodes[0]);
+    const Eigen::Vector3d x2 = model.reference()[c.nodes[1]] + u.segment<3>(3 * c.nodes[1]);
+    out.push_back(cableForce(model.cableSections()[c.section], c.length, x1, x2) * (x2 - x1).norm() / c.length);
+  }
   return out;
 }
 

@@ -2,7 +2,7 @@
 // Stress output per integration point of the surface elements (triangles
 // first, 1 point each, then quads, 4 each): PK2 in the local frame, the
 // Cauchy principal stresses of the current configuration and the wrinkling
-// state. What HDF5 output and the wrinkling checks read.
+// state; and the cable forces. What HDF5 output and the checks read.
 #include "membrane/material/tension_field.hpp"
 #include "membrane/model/model.hpp"
 
@@ -21,5 +21,9 @@ struct PointStress {
 };
 
 std::vector<PointStress> surfaceStresses(const Model& model, const Eigen::VectorXd& u);
+
+// Axial force of each cable in the current configuration (Cauchy: the PK2
+// force times the stretch l/L), N; 0 for a slack cable.
+std::vector<double> cableForces(const Model& model, const Eigen::VectorXd& u);
 
 }  // namespace velarium::membrane

@@ -92,3 +92,19 @@ TEST(Statics, UnknownSetIsNamed) {
     EXPECT_NE(std::string(e.what()).find("unknown node set 'edge'"), std::string::npos) << e.what();
   }
 }
+
+TEST(Model, BadInputIsNamed) {
+  Mesh m = patch(false);
+  m.nodes[4] = m.nodes[0];  // triangles 0, 1, 2 and 5 touch node 4: triangle 0 collapses
+  Model model(m);
+  try {
+    model.setMembraneSection(fabric());
+    FAIL() << "a zero-area triangle must be refused";
+  } catch (const std::invalid_argument& e) {
+    EXPECT_NE(std::string(e.what()).find("triangle 0 has zero area"), std::string::npos) << e.what();
+  }
+  MembraneSection thin = fabric();
+  thin.thickness = 0;
+  Model ok(patch(true));
+  EXPECT_THROW(ok.setMembraneSection(thin), std::invalid_argument);
+}

@@ -1,0 +1,61 @@
+// One Newton iteration (tangent assembly + sparse factorization + solve) of
+// a prestressed disc of about 1e3, 1e4 and 1e5 triangles, and the assembly
+// alone, to see that it scales linearly with the element count.
+#include "membrane/material/plane_stress.hpp"
+#include "membrane/mesh/disc.hpp"
+#include "membrane/solver/linear_solver.hpp"
+
+#include <benchmark/benchmark.h>
+
+using namespace velarium::membrane;
+
+namespace {
+
+Model prestressedDisc(int rings) {
+  Model model(disc({.radius = 1.0, .rings = rings}));
+  MembraneSection s;
+  s.C = isotropicPlaneStress(1e9, 0.3);
+  s.thickness = 1e-3;
+  s.prestress = {1e6, 1e6, 0};
+  model.setMembraneSection(s);
+  model.fix("boundary");
+  return model;
+}
+
+// rings for ≈ 1e3, 1e4, 1e5 triangles (6·rings²)
+const std::vector<int64_t> kRings = {13, 41, 129};
+
+void assembly(benchmark::State& state) {
+  const Model model = prestressedDisc(static_cast<int>(state.range(0)));
+  Assembler assembler(model);
+  SparseMatrix K = assembler.pattern();
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(model.dofCount()), f;
+  for (auto _ : state) {
+    assembler.internal(u, f, &K);
+    benchmark::DoNotOptimize(K.valuePtr());
+  }
+  state.counters["triangles"] = static_cast<double>(model.triangles().size());
+  state.SetComplexityN(static_cast<int64_t>(model.triangles().size()));
+}
+
+void newtonIteration(benchmark::State& state) {
+  const Model model = prestressedDisc(static_cast<int>(state.range(0)));
+  Assembler assembler(model);
+  LinearSolver solver(assembler);
+  SparseMatrix K = assembler.pattern();
+  Eigen::VectorXd u = Eigen::VectorXd::Zero(model.dofCount()), f;
+  const Eigen::VectorXd r = Eigen::VectorXd::Ones(assembler.equationCount());
+  for (auto _ : state) {
+    assembler.internal(u, f, &K);
+    solver.factorize(K, true);
+    benchmark::DoNotOptimize(solver.solve(r).data());
+  }
+  state.counters["triangles"] = static_cast<double>(model.triangles().size());
+  state.SetComplexityN(static_cast<int64_t>(model.triangles().size()));
+}
+
+}  // namespace
+
+BENCHMARK(assembly)->ArgsProduct({kRings})->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK(newtonIteration)->ArgsProduct({kRings})->Unit(benchmark::kMillisecond)->Complexity();
+BENCHMARK_MAIN();
