@@ -55,17 +55,19 @@ ForcingReport Forcing<L, Real>::apply(lbm::Fluid<L, Real>& fluid, Markers& marke
   const auto& domain = fluid.domain();
   const MPI_Comm comm = domain.comm();
   const int rank = domain.rank();
-  const Support s = builder_.build(markers.position, cellTypes(fluid));
+  const Support& s = builder_.build(markers.position, cellTypes(fluid));
   const int np = s.points();
   const int S = s.slots;
 
-  std::vector<double> rho;
-  std::vector<std::array<double, 3>> u;
+  auto& rho = rho_;
+  auto& u = u_;
   cellMoments(fluid, s.cells, rho, &u);
-  std::vector<std::array<double, 3>> f(s.cells.size(), {0, 0, 0});
+  auto& f = f_;
+  f.assign(s.cells.size(), {0, 0, 0});
 
   // First pass also gives each marker its fluid weight W and density.
-  auto first = reduceSupports(s, 5, comm, rank, [&](int c, double w, double* out) {
+  auto& first = result_;
+  reduceSupports(s, 5, comm, rank, buf_, first, [&](int c, double w, double* out) {
     out[0] = w;
     out[1] = w * rho[c];
     out[2] = w * u[c][0];
@@ -93,7 +95,8 @@ ForcingReport Forcing<L, Real>::apply(lbm::Fluid<L, Real>& fluid, Markers& marke
     return std::sqrt(s2);
   };
   auto interpolate = [&] {
-    auto r = reduceSupports(s, 3, comm, rank, [&](int c, double w, double* out) {
+    auto& r = result_;
+    reduceSupports(s, 3, comm, rank, buf_, r, [&](int c, double w, double* out) {
       out[0] = w * u[c][0];
       out[1] = w * u[c][1];
       out[2] = w * u[c][2];

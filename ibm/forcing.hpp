@@ -48,6 +48,9 @@ class Forcing {
  private:
   ForcingParams params_;
   SupportBuilder builder_;
+  // Per-step work arrays, kept so their memory is reused.
+  std::vector<double> rho_, buf_, result_;
+  std::vector<std::array<double, 3>> u_, f_;
 };
 
 // Rho and velocity (with the half-shift of the force already in the block's

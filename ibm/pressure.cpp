@@ -36,10 +36,11 @@ TwoSidedPressure PressureProbe<L, Real>::measure(lbm::Fluid<L, Real>& fluid, con
       probes[m][a] = markers.position[m][a] + d * markers.normal[m][a];
       probes[nm + m][a] = markers.position[m][a] - d * markers.normal[m][a];
     }
-  const Support s = builder_.build(probes, cellTypes(fluid), false);
+  const Support& s = builder_.build(probes, cellTypes(fluid), false);
   std::vector<double> rho;
   cellMoments<L, Real>(fluid, s.cells, rho, nullptr);
-  const auto r = reduceSupports(s, 2, fluid.domain().comm(), fluid.domain().rank(), [&](int c, double w, double* out) {
+  std::vector<double> buf, r;
+  reduceSupports(s, 2, fluid.domain().comm(), fluid.domain().rank(), buf, r, [&](int c, double w, double* out) {
     out[0] = w;
     out[1] = w * rho[c];
   });

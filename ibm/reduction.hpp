@@ -20,14 +20,16 @@
 
 namespace velarium::ibm {
 
-// value(cell, weight, out) writes C numbers for one local fluid slot.
-// Returns C sums per point (zeros for a point with no fluid cell).
+// value(cell, weight, out) writes C <= 8 numbers for one local fluid slot.
+// Fills `result` with C sums per point (zeros for a point with no fluid
+// cell); `buf` is scratch, passed in so its memory is reused.
 template <class Value>
-std::vector<double> reduceSupports(const Support& s, int C, MPI_Comm comm, int rank, Value&& value) {
+void reduceSupports(const Support& s, int C, MPI_Comm comm, int rank, std::vector<double>& buf,
+                    std::vector<double>& result, Value&& value) {
   const int np = s.points();
   const int S = s.slots;
-  std::vector<double> buf(s.units * C, 0.0);
-  std::vector<double> tmp(C);
+  buf.assign(s.units * C, 0.0);
+  double tmp[8];
   for (int p = 0; p < np; ++p) {
     const std::size_t base = std::size_t(p) * S;
     double* out = buf.data() + s.offset[p] * C;
@@ -37,7 +39,7 @@ std::vector<double> reduceSupports(const Support& s, int C, MPI_Comm comm, int r
     } else if (s.owner[p] == rank) {
       for (int k = 0; k < S; ++k)
         if (s.cell[base + k] >= 0) {
-          value(s.cell[base + k], s.weight[base + k], tmp.data());
+          value(s.cell[base + k], s.weight[base + k], tmp);
           for (int c = 0; c < C; ++c) out[c] += tmp[c];
         }
     }
@@ -45,7 +47,7 @@ std::vector<double> reduceSupports(const Support& s, int C, MPI_Comm comm, int r
   int ranks = 1;
   MPI_Comm_size(comm, &ranks);
   if (ranks > 1) MPI_Allreduce(MPI_IN_PLACE, buf.data(), int(buf.size()), MPI_DOUBLE, MPI_SUM, comm);
-  std::vector<double> result(std::size_t(np) * C, 0.0);
+  result.assign(std::size_t(np) * C, 0.0);
   for (int p = 0; p < np; ++p) {
     const double* in = buf.data() + s.offset[p] * C;
     double* out = result.data() + std::size_t(p) * C;
@@ -56,7 +58,6 @@ std::vector<double> reduceSupports(const Support& s, int C, MPI_Comm comm, int r
       for (int c = 0; c < C; ++c) out[c] = in[c];
     }
   }
-  return result;
 }
 
 }  // namespace velarium::ibm

@@ -23,7 +23,7 @@ SupportBuilder::SupportBuilder(const lbm::Domain& domain, Kernel kernel) : domai
                                   " cells is narrower than the " + toString(kernel.type()) + " kernel support");
 }
 
-Support SupportBuilder::build(const std::vector<std::array<double, 3>>& points,
+const Support& SupportBuilder::build(const std::vector<std::array<double, 3>>& points,
                               const std::vector<const std::uint8_t*>& types, bool strict) {
   const int P = kernel_.points();
   const double hw = kernel_.halfWidth();
@@ -34,8 +34,10 @@ Support SupportBuilder::build(const std::vector<std::array<double, 3>>& points,
   const auto N = domain_.cells();
   const auto& periodic = domain_.spec().periodic;
 
-  Support s;
+  Support& s = support_;
   s.slots = S;
+  s.units = 0;
+  s.cells.clear();
   const std::size_t np = points.size();
   s.weight.assign(np * S, 0.0);
   s.cell.assign(np * S, -1);
@@ -67,24 +69,42 @@ Support SupportBuilder::build(const std::vector<std::array<double, 3>>& points,
       i0[a] = long(std::floor(x - 0.5 - hw)) + 1;
       for (int j = 0; j < P; ++j) phi[a][j] = kernel_(x - 0.5 - double(i0[a] + j));
     }
+    // Per axis: wrapped cell -> block coordinate and local coordinate (-1
+    // outside a non-periodic face), so the slots below only combine them.
+    std::array<std::array<int, 4>, 3> bc, lc;
+    for (int a = 0; a < 3; ++a)
+      for (int j = 0; j < P; ++j) {
+        long c = i0[a] + j;
+        if (periodic[a]) c = ((c % N[a]) + N[a]) % N[a];
+        if (c < 0 || c >= N[a]) {
+          bc[a][j] = -1;
+          continue;
+        }
+        bc[a][j] = int(c / n);
+        lc[a][j] = int(c - long(bc[a][j]) * n) + 1;
+      }
     int first = -1;
     bool split = false;
     int slot = 0;
+    std::array<int, 3> lastBlock{-1, -1, -1};
+    int gid = -1;
     for (int jz = 0; jz < P; ++jz)
       for (int jy = 0; jy < P; ++jy)
         for (int jx = 0; jx < P; ++jx, ++slot) {
-          std::array<long, 3> c = domain_.wrap({i0[0] + jx, i0[1] + jy, i0[2] + jz});
-          if (c[0] < 0 || c[0] >= N[0] || c[1] < 0 || c[1] >= N[1] || c[2] < 0 || c[2] >= N[2]) continue;
-          const std::array<int, 3> bc{int(c[0] / n), int(c[1] / n), int(c[2] / n)};
-          const auto gid = domain_.neighbor(bc, {0, 0, 0});
-          if (!gid) continue;
-          const int rank = domain_.block(*gid).rank;
+          if (bc[0][jx] < 0 || bc[1][jy] < 0 || bc[2][jz] < 0) continue;
+          const std::array<int, 3> b{bc[0][jx], bc[1][jy], bc[2][jz]};
+          if (b != lastBlock) {  // consecutive slots mostly share a block
+            const auto id = domain_.neighbor(b, {0, 0, 0});
+            gid = id ? *id : -1;
+            lastBlock = b;
+          }
+          if (gid < 0) continue;
+          const int rank = domain_.block(gid).rank;
           if (first < 0) first = rank;
           else if (rank != first) split = true;
           if (rank != me) continue;
-          const int lb = localOf_[*gid];
-          const auto idx = shape.index(int(c[0] - long(bc[0]) * n) + 1, int(c[1] - long(bc[1]) * n) + 1,
-                                       int(c[2] - long(bc[2]) * n) + 1);
+          const int lb = localOf_[gid];
+          const auto idx = shape.index(lc[0][jx], lc[1][jy], lc[2][jz]);
           if (lbm::CellType(types[lb][idx]) != lbm::CellType::Fluid) continue;
           auto& map = cellMap_[lb];
           if (map.empty()) map.assign(shape.cells, -1);

@@ -51,14 +51,17 @@ class SupportBuilder {
   // A point outside the domain box on a non-periodic axis throws
   // std::runtime_error when `strict` (markers: checks.hpp catches this at
   // input), else gets an empty support (pressure probes beyond a wall).
-  Support build(const std::vector<std::array<double, 3>>& points,
-                const std::vector<const std::uint8_t*>& types, bool strict = true);
+  // The result lives in the builder until the next build (its buffers are
+  // reused: fresh per-step allocations cost more than the binning).
+  const Support& build(const std::vector<std::array<double, 3>>& points,
+                       const std::vector<const std::uint8_t*>& types, bool strict = true);
 
  private:
   const lbm::Domain& domain_;
   Kernel kernel_;
   std::vector<int> localOf_;                // global block id -> local index or -1
   std::vector<std::vector<int>> cellMap_;   // per local block: cell index -> compact id, -1 if none
+  Support support_;
 };
 
 }  // namespace velarium::ibm
