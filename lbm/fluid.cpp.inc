@@ -174,6 +174,7 @@ void Fluid<L, Real>::runKernels(bool odd) {
 template <class L, class Real>
 void Fluid<L, Real>::step() {
   const bool odd = time_ % 2 == 1;
+  if (geometry_.timeDependent) refreshBoundaries();
   runKernels(odd);
   if (odd) exchange_->push(blocks_);
   else exchange_->pull(blocks_);

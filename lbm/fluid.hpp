@@ -21,6 +21,8 @@ struct Geometry {
   // Lattice velocity of Velocity cells and lattice density of Pressure cells
   // at time step t (called at set-up and by refreshBoundaries).
   std::function<void(const std::array<long, 3>&, long t, std::array<double, 3>& u, double& rho)> boundaryValue;
+  // Boundary values change in time (gusts): refreshed before every step.
+  bool timeDependent = false;
 };
 
 struct Macroscopic {

@@ -1,6 +1,8 @@
 #pragma once
 // The fluid part of a case, validated and in SI, as lbm/ needs it to build
 // a solver. Read from the case file by readFluidCase (fluid_schema.hpp).
+#include "lbm/inflow/time_table.hpp"
+#include "lbm/inflow/wind_profile.hpp"
 #include "lbm/kernel/collision_model.hpp"
 #include "lbm/units.hpp"
 
@@ -10,13 +12,16 @@
 namespace velarium::lbm {
 
 enum class FaceType { Wall, Periodic, Velocity, Pressure };
-enum class Profile { Uniform, Parabolic };
+enum class Profile { Uniform, Parabolic, Wind };
 
 struct FaceBoundary {
   FaceType type = FaceType::Wall;
   std::array<double, 3> velocity{0, 0, 0};  // m/s (Velocity: wall or inlet velocity, profile maximum)
   Profile profile = Profile::Uniform;
   double pressure = 0;                       // Pa gauge (Pressure)
+  WindProfile wind;                          // Profile::Wind: velocity is the value at the reference height
+  int verticalAxis = 2;                      // axis of the height above domain.min for wind profiles
+  TimeTable timeFactor;                      // velocity multiplied by this factor of time
 };
 
 struct FluidCase {

@@ -1,5 +1,6 @@
 #include "lbm/options/fluid_schema.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 
@@ -47,8 +48,21 @@ void declareFluidSchema(io::Schema& schema) {
         .defaultValue("wall");
     b.vector3("velocity", "m/s", "wall or inlet velocity (the maximum for a parabolic profile)")
         .defaultValue(std::array<double, 3>{0, 0, 0});
-    b.choice("profile", {"uniform", "parabolic"}, "inlet profile across the face's non-periodic directions")
+    b.choice("profile", {"uniform", "parabolic", "logarithmic", "power_law"},
+             "inlet profile: uniform; parabolic across the face's wall-bounded directions; logarithmic or power_law "
+             "wind over the height (velocity is then the value at reference_height)")
         .defaultValue("uniform");
+    b.real("roughness_length", "m", "z0 of the logarithmic profile (EN 1991-1-4 terrain II: 0.05)")
+        .defaultValue(0.05)
+        .greaterThan(0);
+    b.real("minimum_height", "m", "z_min: below it the wind profile is constant (EN terrain II: 2)").defaultValue(0.0).atLeast(0);
+    b.real("reference_height", "m", "height at which `velocity` is reached by a wind profile").defaultValue(10.0).greaterThan(0);
+    b.real("power_exponent", "-", "alpha of the power-law profile").defaultValue(0.16).greaterThan(0).atMost(1);
+    b.choice("vertical_axis", {"x", "y", "z"}, "axis along which a wind profile's height is measured (from domain.min)")
+        .defaultValue("z");
+    auto& tf = b.optionalSection("time_factor", "the velocity times a factor of time (gusts, ramps): a table, linear between points");
+    tf.realList("times", "s", "strictly increasing times").required().minSize(1);
+    tf.realList("factors", "-", "factor at each time (as many as times)").required().minSize(1);
     b.real("pressure", "Pa", "gauge pressure p - p_ref of an outlet").defaultValue(0.0);
   }
 }
@@ -104,12 +118,46 @@ FluidCase readFluidCase(const io::Config& root) {
     const std::string& t = b.string("type");
     fb.type = t == "wall" ? FaceType::Wall : t == "periodic" ? FaceType::Periodic : t == "velocity" ? FaceType::Velocity : FaceType::Pressure;
     fb.velocity = b.vector3("velocity");
-    fb.profile = b.string("profile") == "parabolic" ? Profile::Parabolic : Profile::Uniform;
+    const std::string& profile = b.string("profile");
+    fb.profile = profile == "parabolic" ? Profile::Parabolic : profile == "uniform" ? Profile::Uniform : Profile::Wind;
+    fb.wind.kind = profile == "power_law" ? WindProfileKind::PowerLaw : WindProfileKind::Logarithmic;
+    fb.wind.roughnessLength = b.real("roughness_length");
+    fb.wind.minimumHeight = b.real("minimum_height");
+    fb.wind.referenceHeight = b.real("reference_height");
+    fb.wind.exponent = b.real("power_exponent");
+    fb.verticalAxis = b.string("vertical_axis")[0] - 'x';
+    if (fb.profile == Profile::Wind && fb.wind.kind == WindProfileKind::Logarithmic &&
+        fb.wind.referenceHeight <= fb.wind.roughnessLength)
+      b.fail("reference_height", "must exceed roughness_length, or the logarithmic profile has no positive velocity");
+    if (fb.profile == Profile::Wind && fb.verticalAxis == i / 2)
+      b.fail("vertical_axis", "is normal to this face: a wind profile varies across the face, choose another axis");
+    double maxFactor = 1;
+    if (b.has("time_factor")) {
+      const io::Config tf = b.section("time_factor");
+      const auto& times = tf.realList("times");
+      const auto& factors = tf.realList("factors");
+      if (times.size() != factors.size()) tf.fail("factors", "must have as many values as times");
+      if (int k = TimeTable::firstNonIncreasing(times); k >= 0)
+        tf.fail("times", "must increase strictly (value " + std::to_string(k) + " does not)");
+      for (double v : factors) {
+        if (!(v >= 0)) tf.fail("factors", "must be non-negative");
+        maxFactor = std::max(maxFactor, v);
+      }
+      fb.timeFactor = TimeTable(times, factors);
+    }
     fb.pressure = b.real("pressure");
     const double speed = std::sqrt(fb.velocity[0] * fb.velocity[0] + fb.velocity[1] * fb.velocity[1] +
                                    fb.velocity[2] * fb.velocity[2]);
-    if (fb.type == FaceType::Velocity && speed > c.unitsInput.referenceVelocity * (1 + 1e-9))
-      b.fail("velocity", "exceeds fluid.reference_velocity, which sets the time step: raise fluid.reference_velocity");
+    double peak = speed * maxFactor;
+    if (fb.profile == Profile::Wind) {
+      // The profile's largest value in the domain, at the top.
+      const double top = c.max[fb.verticalAxis] - c.min[fb.verticalAxis];
+      peak *= std::max(1.0, fb.wind.factor(top));
+    }
+    if (fb.type == FaceType::Velocity && peak > c.unitsInput.referenceVelocity * (1 + 1e-9))
+      b.fail("velocity", "reaches " + std::to_string(peak) +
+                             " m/s (with profile and time factor), more than fluid.reference_velocity, which sets the "
+                             "time step: raise fluid.reference_velocity");
   }
   for (int a = 0; a < 3; ++a) {
     const bool lo = c.faces[2 * a].type == FaceType::Periodic, hi = c.faces[2 * a + 1].type == FaceType::Periodic;

@@ -1,5 +1,7 @@
 #include "lbm/solver/case_geometry.hpp"
 
+#include <algorithm>
+
 namespace velarium::lbm {
 
 Geometry caseGeometry(const FluidCase& c) {
@@ -30,8 +32,10 @@ Geometry caseGeometry(const FluidCase& c) {
     return velocity ? CellType::Velocity : CellType::Pressure;
   };
   const Units units = c.units();
-  g.boundaryValue = [faces, cells, units, outsideFaces](const std::array<long, 3>& x, long, std::array<double, 3>& u,
-                                                         double& rho) {
+  const double dx = units.dx();
+  for (const auto& f : faces) g.timeDependent |= f.type == FaceType::Velocity && !f.timeFactor.constant();
+  g.boundaryValue = [faces, cells, units, dx, outsideFaces](const std::array<long, 3>& x, long step,
+                                                             std::array<double, 3>& u, double& rho) {
     const auto f = outsideFaces(x);
     u = {0, 0, 0};
     rho = 1;
@@ -49,6 +53,12 @@ Geometry caseGeometry(const FluidCase& c) {
           shape *= (s > 0 && s < 1) ? 4 * s * (1 - s) : 0;
         }
       }
+      if (b.profile == Profile::Wind) {
+        // Height of the cell centre above the domain's lower face on the vertical axis.
+        const long h = std::max<long>(0, std::min<long>(x[b.verticalAxis], cells[b.verticalAxis] - 1));
+        shape *= b.wind.factor((double(h) + 0.5) * dx);
+      }
+      shape *= b.timeFactor(double(step) * units.dt());
       for (int k = 0; k < 3; ++k) u[k] = units.velocityToLattice(b.velocity[k]) * shape;
     }
   };

@@ -1,0 +1,69 @@
+// Wind profiles and time tables against their closed forms, and the inlet
+// values the fluid actually receives from a case.
+#include "lbm/inflow/time_table.hpp"
+#include "lbm/inflow/wind_profile.hpp"
+#include "lbm/solver/case_geometry.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+using namespace velarium::lbm;
+
+TEST(WindProfile, LogarithmicFollowsTheLogLawAboveMinimumHeight) {
+  WindProfile p;
+  p.roughnessLength = 0.05;
+  p.minimumHeight = 2;
+  p.referenceHeight = 10;
+  EXPECT_NEAR(p.factor(10), 1.0, 1e-15);
+  EXPECT_NEAR(p.factor(40), std::log(40 / 0.05) / std::log(10 / 0.05), 1e-15);
+  // Constant below z_min (EN 1991-1-4, 4.3.2).
+  EXPECT_DOUBLE_EQ(p.factor(0.5), p.factor(2));
+  // The log law's shear: du/d(ln z) is constant.
+  const double a = p.factor(20) - p.factor(10), b = p.factor(40) - p.factor(20);
+  EXPECT_NEAR(a, b, 1e-14);
+}
+
+TEST(WindProfile, PowerLaw) {
+  WindProfile p;
+  p.kind = WindProfileKind::PowerLaw;
+  p.exponent = 0.2;
+  p.referenceHeight = 10;
+  p.minimumHeight = 0;
+  EXPECT_NEAR(p.factor(20), std::pow(2.0, 0.2), 1e-15);
+}
+
+TEST(TimeTable, InterpolatesLinearlyAndHoldsOutside) {
+  TimeTable t({0, 1, 3}, {1, 3, 2});
+  EXPECT_DOUBLE_EQ(t(-1), 1);
+  EXPECT_DOUBLE_EQ(t(0.5), 2);
+  EXPECT_DOUBLE_EQ(t(2), 2.5);
+  EXPECT_DOUBLE_EQ(t(5), 2);
+  EXPECT_EQ(TimeTable::firstNonIncreasing({0, 1, 1}), 2);
+  EXPECT_THROW(TimeTable({0, 2, 1}, {1, 1, 1}), std::invalid_argument);
+}
+
+TEST(CaseGeometry, InletReceivesTheLogProfileTimesTheGustFactor) {
+  FluidCase c;
+  c.unitsInput.dx = 1.0;
+  c.unitsInput.referenceVelocity = 40;
+  c.unitsInput.viscosity = 1.5e-5;
+  c.unitsInput.mach = 0.1;
+  c.cells = {16, 16, 32};
+  c.faces[0].type = FaceType::Velocity;
+  c.faces[0].velocity = {20, 0, 0};
+  c.faces[0].profile = Profile::Wind;
+  c.faces[0].wind.minimumHeight = 2;
+  c.faces[0].timeFactor = TimeTable({0, 10}, {0.5, 1.5});
+  const Units units = c.units();
+  const Geometry g = caseGeometry(c);
+  EXPECT_TRUE(g.timeDependent);
+  EXPECT_EQ(g.cellType({-1, 3, 7}), CellType::Velocity);
+  const long step = units.stepsFor(5.0);  // factor 1 at t = 5 s
+  std::array<double, 3> u{};
+  double rho = 0;
+  g.boundaryValue({-1, 3, 19}, step, u, rho);
+  const double expected = 20 * c.faces[0].wind.factor(19.5) * (0.5 + double(step) * units.dt() / 10);
+  EXPECT_NEAR(units.velocityToSI(u[0]), expected, 1e-12 * expected);
+  EXPECT_EQ(u[1], 0);
+}
