@@ -1,6 +1,7 @@
 #include "membrane/validation/validations.hpp"
 
 #include "membrane/formfinding/validation/catenoid.hpp"
+#include "membrane/formfinding/validation/sail.hpp"
 #include "membrane/validation/structural.hpp"
 
 namespace velarium::membrane {
@@ -17,6 +18,7 @@ std::vector<io::Validation> validations() {
       // Form finding (membrane/formfinding).
       {"catenoid", "URS form finding of a soap film between two rings against the catenoid a cosh(z/a)",
        catenoidValidation},
+      {"sail", "four-point sail with edge cables by URS: cable arcs of radius S/n", sailValidation},
   };
 }
 

@@ -1,6 +1,7 @@
 // The catenoid validation: every check must pass (quick version here, the
 // mesh-convergence study in the long test).
 #include "membrane/formfinding/validation/catenoid.hpp"
+#include "membrane/formfinding/validation/sail.hpp"
 
 #include <gtest/gtest.h>
 
@@ -19,6 +20,8 @@ void expectAllPass(const std::vector<io::CheckResult>& checks) {
 }
 
 TEST(Catenoid, Quick) { expectAllPass(catenoidValidation({})); }
+
+TEST(Sail, Quick) { expectAllPass(sailValidation({})); }
 
 TEST(CatenoidLong, MeshConvergence) {
   io::ValidationOptions o;
