@@ -66,27 +66,33 @@ inline __attribute__((always_inline)) void collideChunk(Real (&f)[L::Q][W], cons
   constexpr bool needPi = LES || M == CollisionModel::Regularized;
   Real pxx[W], pyy[W], pzz[W], pxy[W], pxz[W], pyz[W];
   if constexpr (needPi) {
+    // Pi^neq = sum c c (f - w) - c_s^2 drho I - rho u u: the second moment of
+    // the stored deviations minus that of the (second-order) equilibrium,
+    // with adds only instead of an equilibrium per direction.
     VEL_LANES { pxx[w] = 0; pyy[w] = 0; pzz[w] = 0; pxy[w] = 0; pxz[w] = 0; pyz[w] = 0; }
     staticFor<Q>([&]<int i>() {
       constexpr Real cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
-      constexpr Real wi = L::w[i];
       if constexpr (cx != 0 || cy != 0 || cz != 0) {
         VEL_LANES {
-          const Real cu = cx * ux[w] + cy * uy[w] + cz * uz[w];
-          const Real feq = wi * (drho[w] + rho[w] * (Real(3) * cu + Real(4.5) * cu * cu - usq[w]));
-          const Real fneq = f[i][w] - feq;
-          if constexpr (cx != 0) pxx[w] += fneq;
-          if constexpr (cy != 0) pyy[w] += fneq;
-          if constexpr (cz != 0) pzz[w] += fneq;
-          if constexpr (cx * cy != 0) pxy[w] += (cx * cy) * fneq;
-          if constexpr (cx * cz != 0) pxz[w] += (cx * cz) * fneq;
-          if constexpr (cy * cz != 0) pyz[w] += (cy * cz) * fneq;
+          if constexpr (cx != 0) pxx[w] += f[i][w];
+          if constexpr (cy != 0) pyy[w] += f[i][w];
+          if constexpr (cz != 0) pzz[w] += f[i][w];
+          if constexpr (cx * cy != 0) pxy[w] += (cx * cy) * f[i][w];
+          if constexpr (cx * cz != 0) pxz[w] += (cx * cz) * f[i][w];
+          if constexpr (cy * cz != 0) pyz[w] += (cy * cz) * f[i][w];
         }
       }
     });
-    // The rest population enters Pi only through its (zero) second moment;
-    // the c_i c_i sums above therefore already hold Pi^neq. Guo forcing adds
-    // -(u F + F u)/2 to it, which is removed here.
+    VEL_LANES {
+      const Real iso = Real(1.0 / 3) * drho[w];
+      pxx[w] -= iso + rho[w] * ux[w] * ux[w];
+      pyy[w] -= iso + rho[w] * uy[w] * uy[w];
+      pzz[w] -= iso + rho[w] * uz[w] * uz[w];
+      pxy[w] -= rho[w] * ux[w] * uy[w];
+      pxz[w] -= rho[w] * ux[w] * uz[w];
+      pyz[w] -= rho[w] * uy[w] * uz[w];
+    }
+    // Guo forcing adds -(u F + F u)/2 to Pi^neq, which is removed here.
     if constexpr (Forced) {
       VEL_LANES {
         pxx[w] += ux[w] * Fx[w];
