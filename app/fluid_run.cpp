@@ -99,11 +99,8 @@ int runFluidCase(const io::Config& config, const RunOptions& options, MPI_Comm c
   }
 
   const long firstStep = fluid->steps();
-  if (!options.restart) {
-    const auto v = monitors.sample(*fluid);
-    if (series) series->row(fluid->time(), v);
-  }
   std::vector<double> last = monitors.sample(*fluid);
+  if (!options.restart && series) series->row(fluid->time(), last);
   const auto wall0 = std::chrono::steady_clock::now();
   double fluidSeconds = 0;
   while (fluid->steps() < endStep) {
