@@ -203,7 +203,7 @@ void planeForModel(Block<Real>& b, const BlockShape& s, const KernelConstants<Re
 }  // namespace
 
 template <class L, class Real>
-void Fluid<L, Real>::runKernels(bool odd) {
+void Fluid<L, Real>::runKernels(bool odd, const PlaneHook* beforePlane) {
   const KernelConstants<Real> k(collision_);
   const int n = shape_.n;
   const long work = long(blocks_.size()) * n;
@@ -213,6 +213,7 @@ void Fluid<L, Real>::runKernels(bool odd) {
   for (long item = 0; item < work; ++item) {
     Block<Real>& b = blocks_[std::size_t(item / n)];
     const int z = int(item % n) + 1;
+    if (beforePlane) (*beforePlane)(int(item / n), z);
     switch (model) {
       case CollisionModel::BGK: planeForModel<L, Real, CollisionModel::BGK>(b, shape_, k, z, odd, les); break;
       case CollisionModel::TRT: planeForModel<L, Real, CollisionModel::TRT>(b, shape_, k, z, odd, les); break;
@@ -224,10 +225,10 @@ void Fluid<L, Real>::runKernels(bool odd) {
 }
 
 template <class L, class Real>
-void Fluid<L, Real>::step() {
+void Fluid<L, Real>::step(const PlaneHook& beforeNaturalPlane) {
   const bool odd = time_ % 2 == 1;
   if (geometry_.timeDependent) refreshBoundaries();
-  runKernels(odd);
+  runKernels(odd, !odd && beforeNaturalPlane ? &beforeNaturalPlane : nullptr);
   if (odd) exchange_->push(blocks_);
   else exchange_->pull(blocks_);
   ++time_;

@@ -42,8 +42,20 @@ class Fluid {
  public:
   Fluid(const Domain& domain, const CollisionParams& collision, Geometry geometry);
 
+  // Called in steps that read the populations from their natural slots
+  // (even time) for each local block's interior plane z (1..n), just before
+  // the kernel sweeps that plane, by the thread that sweeps it. It may change
+  // the populations of that plane's cells and nothing else (in such a step
+  // the kernel reads and writes each cell's own slots only, so this is the
+  // same as changing them before the step). Passes that adjust a few cells
+  // between steps (inlet layer, wall function, sponge) run here because
+  // their cache lines are about to be read anyway: as separate passes they
+  // fetched 19 lines of each cell a second time (3-4 % of a step each).
+  using PlaneHook = std::function<void(int localBlock, int z)>;
+
   // Advance one time step (kernel on every local block, then ghost exchange).
-  void step();
+  void step() { step(PlaneHook{}); }
+  void step(const PlaneHook& beforeNaturalPlane);
   long time() const { return time_; }
   // Populations sit in their natural slots after an odd step (even time).
   bool natural() const { return time_ % 2 == 0; }
@@ -79,7 +91,7 @@ class Fluid {
   std::array<double, 4> totals() const;
 
  private:
-  void runKernels(bool odd);
+  void runKernels(bool odd, const PlaneHook* beforePlane);
   void pushVelocityToBoundary();
 
   const Domain& domain_;

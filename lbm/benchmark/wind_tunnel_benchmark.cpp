@@ -7,6 +7,9 @@
 #include "lbm/outflow/sponge_layer.hpp"
 #include "lbm/solver/case_geometry.hpp"
 
+#include <omp.h>
+
+#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <stdexcept>
@@ -107,15 +110,34 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
     MPI_Allreduce(MPI_IN_PLACE, &dt, 1, MPI_DOUBLE, MPI_MAX, comm);
     steps = std::max(4L, long(2.0 / dt) / 2 * 2);
   }
+  // The inlet layer and the sponge run inside the step, on each plane just
+  // before the kernel sweeps it (as CaseFluid::step does); their wall time
+  // is summed per thread.
+  struct alignas(64) ThreadTime {
+    double seconds = 0;
+  };
+  std::vector<ThreadTime> layerTimes(static_cast<std::size_t>(omp_get_max_threads()));
+  bool timing = false;
+  const typename Fluid<L, Real>::PlaneHook layers = [&](int lb, int z) {
+    const auto a = std::chrono::steady_clock::now();
+    inlet.applyPlane(tunnel, lb, z);
+    sponge.applyPlane(tunnel, lb, z);
+    if (timing)
+      layerTimes[std::size_t(omp_get_thread_num())].seconds +=
+          std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
+  };
+  auto tunnelStep = [&] {
+    sponge.prepare(tunnel);
+    tunnel.step(layers);
+  };
   for (int i = 0; i < 4; ++i) {  // warm-up
-    tunnel.step();
-    inlet.apply(tunnel);
+    tunnelStep();
     links.apply(tunnel);
-    sponge.apply(tunnel);
   }
+  timing = true;
   // Interleaved in pairs of steps, so a change of machine load during the
   // run affects both alike.
-  double bulkTime = 0, stepTime = 0, linkTime = 0, spongeTime = 0, inletTime = 0;
+  double bulkTime = 0, stepTime = 0, linkTime = 0;
   for (long i = 0; i < steps; i += 2) {
     MPI_Barrier(comm);
     const auto a0 = Clock::now();
@@ -125,22 +147,18 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
     bulkTime += seconds(a0, Clock::now());
     for (int k = 0; k < 2; ++k) {
       const auto a = Clock::now();
-      tunnel.step();
-      const auto b0 = Clock::now();
-      inlet.apply(tunnel);
+      tunnelStep();
       const auto b = Clock::now();
       links.apply(tunnel);
       const auto d = Clock::now();
-      sponge.apply(tunnel);
-      const auto e = Clock::now();
-      stepTime += seconds(a, b0);
-      inletTime += seconds(b0, b);
+      stepTime += seconds(a, b);
       linkTime += seconds(b, d);
-      spongeTime += seconds(d, e);
     }
     MPI_Barrier(comm);
   }
-  const double tunnelTime = stepTime + inletTime + linkTime + spongeTime;
+  const double tunnelTime = stepTime + linkTime;
+  double layerTime = 0;
+  for (const auto& t : layerTimes) layerTime += t.seconds;
   r.cells = bulkDomain.allocatedCells();
   r.tunnelCells = domain.allocatedCells();
   r.steps = steps;
@@ -149,8 +167,7 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
   r.overhead = r.tunnelSecondsPerCell / r.bulkSecondsPerCell - 1;
   r.stepShare = stepTime / tunnelTime;
   r.obstacleShare = linkTime / tunnelTime;
-  r.spongeShare = spongeTime / tunnelTime;
-  r.inletShare = inletTime / tunnelTime;
+  r.layerShare = layerTime / tunnelTime;
   long counts[2] = {long(links.size()), long(sponge.size())};
   MPI_Allreduce(MPI_IN_PLACE, counts, 2, MPI_LONG, MPI_SUM, comm);
   r.links = counts[0];

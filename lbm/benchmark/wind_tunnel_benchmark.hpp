@@ -26,7 +26,12 @@ struct WindTunnelBenchmarkOptions {
 struct WindTunnelBenchmarkResult {
   double bulkSecondsPerCell = 0, tunnelSecondsPerCell = 0;
   double overhead = 0;  // (tunnel - bulk) / bulk
-  double stepShare = 0, obstacleShare = 0, spongeShare = 0, inletShare = 0;  // of the tunnel time
+  // Of the tunnel time: the step (kernel, ghost exchange, and the inlet layer
+  // and sponge that run inside it plane by plane), the obstacle links after
+  // it, and the part of the step spent in the inlet layer and sponge (wall
+  // clock of their plane calls: it includes the line fetches the kernel then
+  // finds in cache).
+  double stepShare = 0, obstacleShare = 0, layerShare = 0;
   long cells = 0, tunnelCells = 0, links = 0, spongeCells = 0, steps = 0;
 };
 

@@ -11,12 +11,14 @@
 // equilibrium part of its populations (the exact-difference forcing of
 // Kupershtokh 2004): f_i += f_i^eq(rho, u - du) - f_i^eq(rho, u).
 //
-// Applied after odd steps (natural slots, time even) for the two steps
-// since the last pass; a pass over the ground layer outside the kernel.
+// Applied in steps that read the natural slots (even time), for the two
+// steps since the last time, to each plane just before the kernel sweeps it
+// (Fluid::step's plane hook), so the layer's lines are fetched once.
 #include "lbm/cell_populations.hpp"
 #include "lbm/fluid.hpp"
 #include "lbm/for_each_fluid_cell.hpp"
 #include "lbm/lattice.hpp"
+#include "lbm/plane_ranges.hpp"
 
 #include <algorithm>
 #include <array>
@@ -38,7 +40,8 @@ class LogLawWall {
 
   bool empty() const { return cells_.empty(); }
   std::size_t size() const { return cells_.size(); }
-  void apply(Fluid<L, Real>& fluid) const;
+  // The cells of plane z of local block lb; from the plane hook of an even step.
+  void applyPlane(Fluid<L, Real>& fluid, int lb, int z) const;
 
  private:
   struct Cell {
@@ -46,6 +49,7 @@ class LogLawWall {
     std::int64_t index;
   };
   std::vector<Cell> cells_;
+  PlaneRanges planes_;
   int axis_ = 2;
   double logRatio_ = 1;  // ln(z_1 / z0)
 };
@@ -65,16 +69,19 @@ LogLawWall<L, Real>::LogLawWall(const Fluid<L, Real>& fluid, int face, double z0
       cells_.push_back({std::int32_t(lb), idx});
     });
   }
+  planes_ = PlaneRanges(s, fluid.blocks().size(), cells_.size(), [&](std::size_t k) { return cells_[k].block; },
+                        [&](std::size_t k) { return cells_[k].index; });
 }
 
 template <class L, class Real>
-void LogLawWall<L, Real>::apply(Fluid<L, Real>& fluid) const {
-  if (cells_.empty() || !fluid.natural()) return;
+void LogLawWall<L, Real>::applyPlane(Fluid<L, Real>& fluid, int lb, int z) const {
+  const std::size_t first = planes_.begin(lb, z), last = planes_.end(lb, z);
+  if (first == last) return;
   const std::size_t n = fluid.shape().cells;
   const double k2 = std::pow(kKarman / logRatio_, 2);
-  auto& blocks = fluid.blocks();
-  for (const Cell& c : cells_) {
-    Real* f = blocks[c.block].f.data() + c.index;
+  Real* pops = fluid.blocks()[std::size_t(lb)].f.data();
+  for (std::size_t k = first; k < last; ++k) {
+    Real* f = pops + cells_[k].index;
     const CellMoment m = cellMoment<L, Real>(f, n);
     const double rho = m.rho;
     double u[3] = {m.j[0] / rho, m.j[1] / rho, m.j[2] / rho};

@@ -13,19 +13,24 @@
 // synthetic turbulence lost 16 % of sigma_u in the first cell (measured,
 // lbm/README.md). This pass restores the prescribed value cell by cell.
 //
-// Applied after odd steps (populations in their natural slots, time even),
-// a pass over the inlet plane that the kernel never sees. The target is the
-// value the fluid stored for the velocity cell across the face in that step
-// (profile, gust and turbulence already evaluated by refreshBoundaries), so
-// the pass costs one read of it per cell. (The frozen field reaches the cell
-// centre half a cell later; delaying the target by that, through the
-// boundary-value function, cost 6-8 % of the wind tunnel's time and gave no
-// better statistics: sigma_u oscillates by about +-5 % over the first six
-// cells either way, lbm/validation/README.md.)
+// Applied in steps that read the natural slots (even time), to each plane
+// just before the kernel sweeps it (Fluid::step's plane hook), so the cell's
+// lines are fetched once for both; as a separate pass after the step it
+// cost 3.6 % of the wind tunnel's time for its one cell per x row (19 lines
+// each). The target is the value the fluid stored for the velocity cell
+// across the face in this step (profile, gust and turbulence already
+// evaluated by refreshBoundaries at its start), so the pass costs one read
+// of it per cell. Between steps the layer therefore shows the state before
+// its shift. (The frozen field reaches the cell centre half a cell later;
+// delaying the target by that, through the boundary-value function, cost
+// 6-8 % of the wind tunnel's time and gave no better statistics: sigma_u
+// oscillates by about +-5 % over the first six cells either way,
+// lbm/validation/README.md.)
 #include "lbm/cell_populations.hpp"
 #include "lbm/fluid.hpp"
 #include "lbm/for_each_fluid_cell.hpp"
 #include "lbm/lattice.hpp"
+#include "lbm/plane_ranges.hpp"
 
 #include <array>
 #include <cmath>
@@ -42,7 +47,8 @@ class InletLayer {
 
   bool empty() const { return cells_.empty(); }
   std::size_t size() const { return cells_.size(); }
-  void apply(Fluid<L, Real>& fluid) const;
+  // The cells of plane z of local block lb; from the plane hook of an even step.
+  void applyPlane(Fluid<L, Real>& fluid, int lb, int z) const;
 
  private:
   struct Cell {
@@ -51,6 +57,7 @@ class InletLayer {
     std::int64_t ghost;  // the velocity cell across the face, same block
   };
   std::vector<Cell> cells_;
+  PlaneRanges planes_;
 };
 
 template <class L, class Real>
@@ -71,26 +78,28 @@ InletLayer<L, Real>::InletLayer(const Fluid<L, Real>& fluid, const std::vector<i
       }
     });
   }
+  planes_ = PlaneRanges(s, fluid.blocks().size(), cells_.size(), [&](std::size_t k) { return cells_[k].block; },
+                        [&](std::size_t k) { return cells_[k].index; });
 }
 
 template <class L, class Real>
-void InletLayer<L, Real>::apply(Fluid<L, Real>& fluid) const {
-  if (cells_.empty() || !fluid.natural()) return;
+void InletLayer<L, Real>::applyPlane(Fluid<L, Real>& fluid, int lb, int z) const {
+  const std::size_t first = planes_.begin(lb, z), last = planes_.end(lb, z);
+  if (first == last) return;
   const std::size_t n = fluid.shape().cells;
-  auto& blocks = fluid.blocks();
-  // One cell per row, its Q populations on Q separate cache lines: fetched
+  auto& b = fluid.blocks()[std::size_t(lb)];
+  // One cell per x row, its Q populations on Q separate cache lines: fetched
   // a few cells ahead so the misses overlap instead of queueing.
   constexpr std::size_t ahead = 4;
-  for (std::size_t k = 0; k < cells_.size(); ++k) {
-    if (k + ahead < cells_.size()) {
-      const Cell& p = cells_[k + ahead];
-      const Real* g = blocks[p.block].f.data() + p.index;
+  for (std::size_t k = first; k < last; ++k) {
+    if (k + ahead < last) {
+      const Real* g = b.f.data() + cells_[k + ahead].index;
       for (int i = 0; i < L::Q; ++i) __builtin_prefetch(g + std::size_t(i) * n, 1);
     }
     const Cell& c = cells_[k];
-    const Real* bnd = blocks[c.block].boundary.data() + c.ghost;
+    const Real* bnd = b.boundary.data() + c.ghost;
     const double ub[3] = {double(bnd[0]), double(bnd[n]), double(bnd[2 * n])};
-    Real* f = blocks[c.block].f.data() + c.index;
+    Real* f = b.f.data() + c.index;
     const CellMoment m = cellMoment<L, Real>(f, n);
     const double u[3] = {m.j[0] / m.rho, m.j[1] / m.rho, m.j[2] / m.rho};
     shiftEquilibrium<L, Real>(f, n, m.rho, u, ub);

@@ -9,12 +9,16 @@
 // velocity the opposite inlet prescribes at the same transverse position
 // (the local velocity when the opposite face is not an inlet).
 //
-// Applied after every other odd step (populations in their natural slots,
-// time a multiple of 4) with the rate times 4, so it is a separate pass that
-// the kernel never sees and costs a quarter of a sweep over the layer.
+// Applied in every other even step (populations in their natural slots,
+// time a multiple of 4) with the rate times 4, to each plane just before the
+// kernel sweeps it (Fluid::step's plane hook): the layer's lines are then
+// fetched once for both. (As a separate pass after the step it took 3.8 %
+// of the wind tunnel's time, mostly waiting for those lines.) Usage per step:
+// sponge.prepare(fluid); fluid.step(hook calling sponge.applyPlane).
 #include "lbm/fluid.hpp"
 #include "lbm/for_each_fluid_cell.hpp"
 #include "lbm/lattice.hpp"
+#include "lbm/plane_ranges.hpp"
 
 #include <algorithm>
 #include <array>
@@ -46,7 +50,10 @@ class SpongeLayer {
 
   bool empty() const { return cells_.empty(); }
   std::size_t size() const { return cells_.size(); }
-  void apply(Fluid<L, Real>& fluid);
+  // Before each step: a time-dependent target for this step, evaluated once.
+  void prepare(const Fluid<L, Real>& fluid);
+  // The runs of plane z of local block lb; from the plane hook of an even step.
+  void applyPlane(Fluid<L, Real>& fluid, int lb, int z) const;
 
  private:
   struct Cell {
@@ -76,6 +83,8 @@ class SpongeLayer {
   };
   std::vector<Target> targets_;
   std::vector<Run> runs_;
+  PlaneRanges planes_;  // of runs_
+  long refreshed_ = 0;  // time of the targets
   double rho_;
   InletValue inlet_;
   bool timeDependent_;
@@ -121,11 +130,14 @@ SpongeLayer<L, Real>::SpongeLayer(const Fluid<L, Real>& fluid, const std::vector
     }
     runs_.push_back({c.block, c.index, k, 1});
   }
+  planes_ = PlaneRanges(s, fluid.blocks().size(), runs_.size(), [&](std::size_t k) { return runs_[k].block; },
+                        [&](std::size_t k) { return runs_[k].index; });
   refreshTargets(0);
 }
 
 template <class L, class Real>
 void SpongeLayer<L, Real>::refreshTargets(long t) {
+  refreshed_ = t;
   for (Target& p : targets_) {
     std::array<double, 3> u{0, 0, 0};
     p.has = inlet_ && inlet_(p.at, t, u);
@@ -138,16 +150,23 @@ void SpongeLayer<L, Real>::refreshTargets(long t) {
 }
 
 template <class L, class Real>
-void SpongeLayer<L, Real>::apply(Fluid<L, Real>& fluid) {
-  if (cells_.empty() || fluid.time() % 4 != 0) return;
-  if (timeDependent_) refreshTargets(fluid.time());
+void SpongeLayer<L, Real>::prepare(const Fluid<L, Real>& fluid) {
+  const long t = fluid.time();
+  if (timeDependent_ && !cells_.empty() && t % 4 == 0 && t != refreshed_) refreshTargets(t);
+}
+
+template <class L, class Real>
+void SpongeLayer<L, Real>::applyPlane(Fluid<L, Real>& fluid, int lb, int z) const {
+  const std::size_t first = planes_.begin(lb, z), last = planes_.end(lb, z);
+  if (first == last || fluid.time() % 4 != 0) return;
   const std::size_t n = fluid.shape().cells;
-  auto& blocks = fluid.blocks();
+  Real* pops = fluid.blocks()[std::size_t(lb)].f.data();
   // Per cell: the moments, the target, then each population relaxed toward
   // its equilibrium, lane by lane over a run (the arithmetic of one cell
   // alone is the same).
-  for (const Run& r : runs_) {
-    Real* f = blocks[r.block].f.data() + r.index;
+  for (std::size_t q = first; q < last; ++q) {
+    const Run& r = runs_[q];
+    Real* f = pops + r.index;
     const Cell* c = cells_.data() + r.first;
     const int m = r.count;
     double drho[kRun] = {}, j[3][kRun] = {}, u[3][kRun], usq[kRun], rate[kRun];

@@ -52,11 +52,13 @@ void CaseFluid<L, Real>::resetForces() {
 
 template <class L, class Real>
 void CaseFluid<L, Real>::step() {
-  fluid_.step();
-  inlet_.apply(fluid_);
-  for (const auto& g : grounds_) g.apply(fluid_);
+  sponge_.prepare(fluid_);
+  fluid_.step([this](int lb, int z) {
+    inlet_.applyPlane(fluid_, lb, z);
+    for (const auto& g : grounds_) g.applyPlane(fluid_, lb, z);
+    sponge_.applyPlane(fluid_, lb, z);
+  });
   links_.apply(fluid_);
-  sponge_.apply(fluid_);
 }
 
 template <class L, class Real>

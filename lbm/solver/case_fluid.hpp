@@ -23,8 +23,8 @@ class CaseFluid final : public FluidSolver {
  public:
   CaseFluid(const FluidCase& c, MPI_Comm comm);
 
-  // Kernel and ghost exchange, then the inlet layer, wall functions,
-  // obstacle links and sponge.
+  // Kernel and ghost exchange with the inlet layer, wall functions and
+  // sponge run plane by plane inside it (even steps), then the obstacle links.
   void step() override;
   // Force fields back to the case's body force alone (zero without one):
   // what a step starts from before the immersed boundary adds its forcing.

@@ -209,9 +209,9 @@ CylinderResult cylinderInChannel(const CylinderChannel& cc, int H, double uMax, 
     double sumD = 0, sumL = 0;
     for (long s = 0; s < window; s += 2) {
       for (int k = 0; k < 2; ++k) {
-        fluid.step();
+        sponge.prepare(fluid);
+        fluid.step([&](int lb, int z) { sponge.applyPlane(fluid, lb, z); });
         links.apply(fluid);
-        sponge.apply(fluid);
       }
       double cD, cL;
       coefficients(cD, cL);

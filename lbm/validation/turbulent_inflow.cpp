@@ -82,9 +82,11 @@ std::vector<io::CheckResult> turbulentInflow(const io::ValidationOptions& option
   // The fluctuation is imposed on the first fluid layer (InletLayer), as the case solver does.
   const InletLayer<D3Q19, double> inlet(fluid, {0});
   auto stepBoth = [&] {
-    fluid.step();
-    inlet.apply(fluid);
-    sponge.apply(fluid);
+    sponge.prepare(fluid);
+    fluid.step([&](int lb, int z) {
+      inlet.applyPlane(fluid, lb, z);
+      sponge.applyPlane(fluid, lb, z);
+    });
   };
   for (long s = 0; s < warmup; ++s) stepBoth();
   const int n = kBlock;

@@ -33,8 +33,8 @@ SpongeRun run(int uniformAxis) {
   };
   SpongeLayer<D3Q19, double> sponge(fluid, {SpongeFace{1, 6, 0.1}}, 1.0, inlet, true, uniformAxis);
   for (int t = 0; t < 12; ++t) {
-    fluid.step();
-    sponge.apply(fluid);
+    sponge.prepare(fluid);
+    fluid.step([&](int lb, int z) { sponge.applyPlane(fluid, lb, z); });
   }
   for (const auto& b : fluid.blocks()) r.f.insert(r.f.end(), b.f.data(), b.f.data() + b.f.size());
   return r;
@@ -46,7 +46,8 @@ TEST(SpongeLayer, TargetOncePerTransversePositionIsBitwiseTheSame) {
   const SpongeRun perCell = run(-1), perPosition = run(0);
   ASSERT_EQ(perCell.f.size(), perPosition.f.size());
   for (std::size_t i = 0; i < perCell.f.size(); ++i) ASSERT_EQ(perCell.f[i], perPosition.f[i]) << "value " << i;
-  // Refreshed at set-up and at t = 4, 8, 12: 6 x 8 x 8 layer cells, 8 x 8 positions.
-  EXPECT_EQ(perCell.calls, 4 * 6 * 8 * 8);
-  EXPECT_EQ(perPosition.calls, 4 * 8 * 8);
+  // Refreshed at set-up (t = 0) and before the steps at t = 4 and 8 (12
+  // steps): 6 x 8 x 8 layer cells, 8 x 8 positions.
+  EXPECT_EQ(perCell.calls, 3 * 6 * 8 * 8);
+  EXPECT_EQ(perPosition.calls, 3 * 8 * 8);
 }
