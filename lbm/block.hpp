@@ -12,13 +12,20 @@
 
 namespace velarium::lbm {
 
-// A link of a cell on the vector path (a chunk of fluid cells) to a non-fluid
-// neighbour: the rule of that neighbour's type is applied by the passes
-// around the odd kernel (see kernel/boundary_links.hpp).
+// Links of cells on the vector path (chunks of fluid cells) to non-fluid
+// neighbours: the rule of the neighbour's type is applied by the passes
+// around the odd kernel (see kernel/boundary_links.hpp). One entry is a run
+// of `length` links of consecutive cells x, x + 1, ... with the same
+// direction and rule (a row along a side, top or ground face), so those
+// passes run as vector loops; pressure links stay one per entry, in cell
+// order (their rule needs each cell's velocity once).
 struct EdgeLink {
-  std::int64_t cell;   // x
+  std::int64_t cell;   // x of the first link
   std::int64_t far;    // x + c_dir, not fluid
   std::uint8_t dir;
+  std::uint8_t type;     // CellType of far (the same for the whole run)
+  std::uint8_t paired;   // slip rule: bit 0 the fill's mirror partner, bit 1 the redirect's, is of that type
+  std::uint16_t length;  // links in the run
 };
 
 template <class Real>

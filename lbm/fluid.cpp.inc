@@ -6,7 +6,9 @@
 
 #include <omp.h>
 
+#include <algorithm>
 #include <stdexcept>
+#include <tuple>
 
 namespace velarium::lbm {
 
@@ -60,6 +62,37 @@ Fluid<L, Real>::Fluid(const Domain& domain, const CollisionParams& collision, Ge
   exchange_ = std::make_unique<GhostExchange<L, Real>>(domain, shape_, localIndex_);
 }
 
+namespace {
+
+// The plane's links from `first` on, one per link in cell order, become runs:
+// links of the same direction and rule whose cells are consecutive along x.
+// Within a plane the passes may take the links in any order (each link's
+// slots belong to it alone); pressure links keep their cell order.
+inline void mergeEdgeLinkRuns(std::vector<EdgeLink>& links, std::size_t first) {
+  auto key = [](const EdgeLink& l) {
+    const bool pressure = CellType(l.type) == CellType::Pressure;
+    return std::tuple(pressure, pressure ? 0 : int(l.dir), pressure ? 0 : int(l.type), pressure ? 0 : int(l.paired));
+  };
+  std::stable_sort(links.begin() + std::ptrdiff_t(first), links.end(),
+                   [&](const EdgeLink& a, const EdgeLink& b) { return key(a) < key(b); });
+  std::size_t out = first;
+  for (std::size_t k = first; k < links.size(); ++k) {
+    const EdgeLink& l = links[k];
+    if (out > first) {
+      EdgeLink& r = links[out - 1];
+      if (CellType(l.type) != CellType::Pressure && key(r) == key(l) && l.cell == r.cell + r.length &&
+          l.far == r.far + r.length && r.length < 0xffff) {
+        ++r.length;
+        continue;
+      }
+    }
+    links[out++] = l;
+  }
+  links.resize(out);
+}
+
+}  // namespace
+
 template <class L, class Real>
 void Fluid<L, Real>::classifyRows() {
   const int n = shape_.n;
@@ -85,10 +118,19 @@ void Fluid<L, Real>::classifyRows() {
             const auto idx = shape_.index(x, y, z);
             for (int i = 1; i < L::Q; ++i) {
               const auto far = idx + shape_.offset(L::c[i][0], L::c[i][1], L::c[i][2]);
-              if (CellType(b.type[far]) != CellType::Fluid) b.edgeLinks.push_back({idx, far, std::uint8_t(i)});
+              const std::uint8_t t = b.type[far];
+              if (CellType(t) == CellType::Fluid) continue;
+              std::uint8_t paired = 0;
+              if (isSlip(t)) {
+                const int o = L::opposite[i], kf = L::mirror[t & 7][o], kr = L::mirror[t & 7][i];
+                if (b.type[idx + shape_.offset(L::c[kf][0], L::c[kf][1], L::c[kf][2])] == t) paired |= 1;
+                if (b.type[idx - shape_.offset(L::c[kr][0], L::c[kr][1], L::c[kr][2])] == t) paired |= 2;
+              }
+              b.edgeLinks.push_back({idx, far, std::uint8_t(i), t, paired, 1});
             }
           }
         }
+      mergeEdgeLinkRuns(b.edgeLinks, b.edgeLinkPlane[z - 1]);
       b.edgeLinkPlane[z] = b.edgeLinks.size();
     }
   }

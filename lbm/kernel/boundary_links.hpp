@@ -13,7 +13,8 @@
 //           redirected by the rule into x's own slot(s) (opposite or mirror).
 // Even steps touch only a cell's own slots and need neither. Pressure
 // outlets use the cell velocity from the previous odd step (the scalar path
-// keeps it every step).
+// keeps it every step). Links come in runs of consecutive cells (EdgeLink),
+// so a face along x (sides, top, ground) is a few vector loops per row.
 #include "lbm/block.hpp"
 #include "lbm/kernel/stream_collide.hpp"
 
@@ -27,33 +28,42 @@ void fillEdgeLinks(Block<Real>& b, const BlockShape& s, std::size_t first, std::
   BoundaryView<Real> bv(b, cells);
   auto pop = [&](int i) { return b.pop(i, cells); };
   for (const EdgeLink& l : std::span(b.edgeLinks).subspan(first, last - first)) {
-    const int i = l.dir, o = L::opposite[i];
-    const std::uint8_t t = b.type[l.far];
+    const int i = l.dir, o = L::opposite[i], len = l.length;
     const std::ptrdiff_t x = l.cell, far = l.far;
-    Real v;
-    switch (CellType(t)) {
+    Real* __restrict out = pop(i) + far;
+    switch (CellType(l.type)) {
       case CellType::Fluid:
-      case CellType::Wall: v = pop(o)[x]; break;
+      case CellType::Wall: {
+        const Real* in = pop(o) + x;
+        for (int j = 0; j < len; ++j) out[j] = in[j];
+        break;
+      }
       case CellType::Velocity: {
-        const Real cu = Real(L::c[o][0]) * bv.ux[far] + Real(L::c[o][1]) * bv.uy[far] + Real(L::c[o][2]) * bv.uz[far];
-        v = pop(o)[x] + Real(6 * L::w[o]) * cu;
+        const Real* in = pop(o) + x;
+        const Real *ux = bv.ux + far, *uy = bv.uy + far, *uz = bv.uz + far;
+        for (int j = 0; j < len; ++j) {
+          const Real cu = Real(L::c[o][0]) * ux[j] + Real(L::c[o][1]) * uy[j] + Real(L::c[o][2]) * uz[j];
+          out[j] = in[j] + Real(6 * L::w[o]) * cu;
+        }
         break;
       }
       case CellType::Pressure: {
-        const Real ux = bv.ux[x], uy = bv.uy[x], uz = bv.uz[x];
-        const Real cu = Real(L::c[o][0]) * ux + Real(L::c[o][1]) * uy + Real(L::c[o][2]) * uz;
-        const Real usq = ux * ux + uy * uy + uz * uz;
-        v = -pop(o)[x] + Real(2 * L::w[o]) * (bv.rho[far] * (Real(1) + Real(4.5) * cu * cu - Real(1.5) * usq) - Real(1));
+        for (int j = 0; j < len; ++j) {
+          const Real ux = bv.ux[x + j], uy = bv.uy[x + j], uz = bv.uz[x + j];
+          const Real cu = Real(L::c[o][0]) * ux + Real(L::c[o][1]) * uy + Real(L::c[o][2]) * uz;
+          const Real usq = ux * ux + uy * uy + uz * uz;
+          out[j] = -pop(o)[x + j] +
+                   Real(2 * L::w[o]) * (bv.rho[far + j] * (Real(1) + Real(4.5) * cu * cu - Real(1.5) * usq) - Real(1));
+        }
         break;
       }
       default: {
-        const int k = L::mirror[t & 7][o];
-        const bool paired = b.type[x + s.offset(L::c[k][0], L::c[k][1], L::c[k][2])] == t;
-        v = paired ? pop(L::opposite[k])[x] : pop(o)[x];
+        const int k = L::mirror[l.type & 7][o];
+        const Real* in = pop((l.paired & 1) ? L::opposite[k] : o) + x;
+        for (int j = 0; j < len; ++j) out[j] = in[j];
         break;
       }
     }
-    pop(i)[far] = v;
   }
 }
 
@@ -66,19 +76,27 @@ void redirectEdgeLinks(Block<Real>& b, const BlockShape& s, std::size_t first, s
   std::ptrdiff_t velocityOf = -1;
   Real ux = 0, uy = 0, uz = 0;
   for (const EdgeLink& l : std::span(b.edgeLinks).subspan(first, last - first)) {
-    const int i = l.dir, o = L::opposite[i];
-    const std::uint8_t t = b.type[l.far];
+    const int i = l.dir, o = L::opposite[i], len = l.length;
     const std::ptrdiff_t x = l.cell, far = l.far;
-    const Real val = pop(i)[far];
-    switch (CellType(t)) {
+    const Real* __restrict in = pop(i) + far;
+    switch (CellType(l.type)) {
       case CellType::Fluid:
-      case CellType::Wall: pop(o)[x] = val; break;
-      case CellType::Velocity: {
-        const Real cu = Real(L::c[i][0]) * bv.ux[far] + Real(L::c[i][1]) * bv.uy[far] + Real(L::c[i][2]) * bv.uz[far];
-        pop(o)[x] = val - Real(6 * L::w[i]) * cu;
+      case CellType::Wall: {
+        Real* out = pop(o) + x;
+        for (int j = 0; j < len; ++j) out[j] = in[j];
         break;
       }
-      case CellType::Pressure: {
+      case CellType::Velocity: {
+        Real* out = pop(o) + x;
+        const Real *vx = bv.ux + far, *vy = bv.uy + far, *vz = bv.uz + far;
+        for (int j = 0; j < len; ++j) {
+          const Real cu = Real(L::c[i][0]) * vx[j] + Real(L::c[i][1]) * vy[j] + Real(L::c[i][2]) * vz[j];
+          out[j] = in[j] - Real(6 * L::w[i]) * cu;
+        }
+        break;
+      }
+      case CellType::Pressure: {  // one link per entry (see EdgeLink)
+        const Real val = in[0];
         if (velocityOf != x) {
           // The cell's velocity from its post-collision populations (momentum
           // is conserved by the collision, up to the force).
@@ -109,9 +127,9 @@ void redirectEdgeLinks(Block<Real>& b, const BlockShape& s, std::size_t first, s
         break;
       }
       default: {
-        const int k = L::mirror[t & 7][i];
-        const bool paired = b.type[x - s.offset(L::c[k][0], L::c[k][1], L::c[k][2])] == t;
-        pop(paired ? k : o)[x] = val;
+        const int k = L::mirror[l.type & 7][i];
+        Real* out = pop((l.paired & 2) ? k : o) + x;
+        for (int j = 0; j < len; ++j) out[j] = in[j];
         break;
       }
     }
