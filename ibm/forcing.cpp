@@ -14,9 +14,10 @@ namespace {
 
 // Density and momentum j = sum c f + F/2 of one cell, its populations read as
 // the next step will read them (as Fluid::macroscopic does).
+// `force`, if given, replaces the block's force entries of the cell (equal to them).
 template <class L, class Real>
 std::array<double, 4> densityMomentum(lbm::Block<Real>& b, const lbm::BlockShape& shape, std::ptrdiff_t idx,
-                                      bool oddNext) {
+                                      bool oddNext, const std::array<Real, 3>* force = nullptr) {
   lbm::BoundaryView<Real> bv(b, shape.cells);
   Real f[L::Q];
   if (oddNext) lbm::loadCell<L, Real, true>(b, shape, idx, f, bv);
@@ -28,7 +29,11 @@ std::array<double, 4> densityMomentum(lbm::Block<Real>& b, const lbm::BlockShape
     jy += L::c[i][1] * double(f[i]);
     jz += L::c[i][2] * double(f[i]);
   }
-  if (!b.force.empty()) {
+  if (force) {
+    jx += 0.5 * double((*force)[0]);
+    jy += 0.5 * double((*force)[1]);
+    jz += 0.5 * double((*force)[2]);
+  } else if (!b.force.empty()) {
     jx += 0.5 * double(b.force[idx]);
     jy += 0.5 * double(b.force[shape.cells + idx]);
     jz += 0.5 * double(b.force[2 * shape.cells + idx]);
@@ -41,9 +46,11 @@ std::array<double, 4> densityMomentum(lbm::Block<Real>& b, const lbm::BlockShape
 // loops vectorize. Sums in the order of densityMomentum (r = 1 + f0 + f1 ...;
 // a zero velocity component adds nothing, -1 subtracts), so the result is
 // bitwise the same whichever path a cell takes.
-template <class L, class Real, bool OddNext>
+// The row's force: component c of cell x at F[c * comp + x * Step] (the
+// block's arrays: comp = cells, Step 1; a saved copy: comp 1, Step 3), or none.
+template <class L, class Real, bool OddNext, int Step>
 void rowMoments(const lbm::Block<Real>& b, const lbm::BlockShape& shape, std::ptrdiff_t idx, int len, double* ux,
-                double* uy, double* uz, double* rho, double* rinv2) {
+                double* uy, double* uz, double* rho, double* rinv2, const Real* F, std::size_t comp) {
   const std::size_t cells = shape.cells;
   for (int x = 0; x < len; ++x) {
     rho[x] = 1;
@@ -63,14 +70,12 @@ void rowMoments(const lbm::Block<Real>& b, const lbm::BlockShape& shape, std::pt
       if constexpr (cz < 0) uz[x] -= v;
     }
   });
-  if (!b.force.empty()) {
-    const Real* F = b.force.data() + idx;
+  if (F)
     for (int x = 0; x < len; ++x) {
-      ux[x] += 0.5 * double(F[x]);
-      uy[x] += 0.5 * double(F[cells + x]);
-      uz[x] += 0.5 * double(F[2 * cells + x]);
+      ux[x] += 0.5 * double(F[x * Step]);
+      uy[x] += 0.5 * double(F[comp + x * Step]);
+      uz[x] += 0.5 * double(F[2 * comp + x * Step]);
     }
-  }
   for (int x = 0; x < len; ++x) {
     const double r = rho[x];
     ux[x] = ux[x] / r;
@@ -131,7 +136,7 @@ Forcing<L, Real>::Forcing(const lbm::Domain& domain, ForcingParams params)
 }
 
 template <class L, class Real>
-void Forcing<L, Real>::loadMoments(lbm::Fluid<L, Real>& fluid) {
+void Forcing<L, Real>::loadMoments(lbm::Fluid<L, Real>& fluid, bool restored) {
   const auto& shape = fluid.shape();
   const bool oddNext = !fluid.natural();  // as Fluid::macroscopic reads them
   const auto& cells = stencils_.cells();
@@ -148,13 +153,24 @@ void Forcing<L, Real>::loadMoments(lbm::Fluid<L, Real>& fluid) {
     const auto& b = fluid.blocks()[row.block];
     if (row.interior) {
       const int k = row.compact;
-      if (oddNext) rowMoments<L, Real, true>(b, shape, row.index, row.length, ux + k, uy + k, uz + k, rho + k, rinv2 + k);
-      else rowMoments<L, Real, false>(b, shape, row.index, row.length, ux + k, uy + k, uz + k, rho + k, rinv2 + k);
+      double *rx = ux + k, *ry = uy + k, *rz = uz + k, *rr = rho + k, *r2 = rinv2 + k;
+      // The saved copy covers the kernel cells only: rows with padding read the blocks.
+      if (restored && row.last - row.first == row.length) {
+        const Real* F = saved_[row.first].data();
+        if (oddNext) rowMoments<L, Real, true, 3>(b, shape, row.index, row.length, rx, ry, rz, rr, r2, F, 1);
+        else rowMoments<L, Real, false, 3>(b, shape, row.index, row.length, rx, ry, rz, rr, r2, F, 1);
+      } else {
+        const Real* F = b.force.empty() ? nullptr : b.force.data() + row.index;
+        const std::size_t n = shape.cells;
+        if (oddNext) rowMoments<L, Real, true, 1>(b, shape, row.index, row.length, rx, ry, rz, rr, r2, F, n);
+        else rowMoments<L, Real, false, 1>(b, shape, row.index, row.length, rx, ry, rz, rr, r2, F, n);
+      }
       continue;
     }
     for (int c = row.first; c < row.last; ++c) {
       const int k = cells[c].compact;
-      const auto [r, jx, jy, jz] = densityMomentum<L, Real>(fluid.blocks()[cells[c].block], shape, cells[c].index, oddNext);
+      const auto [r, jx, jy, jz] = densityMomentum<L, Real>(fluid.blocks()[cells[c].block], shape, cells[c].index,
+                                                            oddNext, restored ? &saved_[c] : nullptr);
       ux[k] = jx / r;
       uy[k] = jy / r;
       uz[k] = jz / r;
@@ -207,15 +223,34 @@ void Forcing<L, Real>::interpolateVelocity(std::vector<double>& out, MPI_Comm co
 
 template <class L, class Real>
 ForcingReport Forcing<L, Real>::apply(lbm::Fluid<L, Real>& fluid, Markers& markers) {
+  withdrawable_ = false;  // the stencils' cells may change now
+  stencils_.build(markers.position, cellTypes(fluid));
+  return forceBuilt(fluid, markers, false);
+}
+
+template <class L, class Real>
+ForcingReport Forcing<L, Real>::reapply(lbm::Fluid<L, Real>& fluid, Markers& markers) {
+  // While the cells stay, withdraw() would only write saved_ back to them.
+  bool restored = withdrawable_;
+  if (restored)
+    stencils_.build(markers.position, cellTypes(fluid), [&] {
+      withdraw(fluid);  // new cells: the old ones get their force back first
+      restored = false;
+    });
+  else stencils_.build(markers.position, cellTypes(fluid));
+  withdrawable_ = false;
+  return forceBuilt(fluid, markers, restored);
+}
+
+template <class L, class Real>
+ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& markers, bool restored) {
   const auto& domain = fluid.domain();
   const MPI_Comm comm = domain.comm();
   const int rank = domain.rank();
   int ranks = 1;
   MPI_Comm_size(comm, &ranks);
-  withdrawable_ = false;  // the stencils' cells may change now
-  stencils_.build(markers.position, cellTypes(fluid));
   const int np = stencils_.points();
-  loadMoments(fluid);
+  loadMoments(fluid, restored);
 
   // First pass also gives each marker its fluid weight W and density.
   interpolate<5>({ONE, RHO, UX, UY, UZ}, first_, comm);
@@ -309,13 +344,39 @@ ForcingReport Forcing<L, Real>::apply(lbm::Fluid<L, Real>& fluid, Markers& marke
   std::array<double, 3> local{0, 0, 0};
   // What was there before, so withdraw() can restore it exactly.
   // (The stencils, and so their cells, stay as they are until the next apply.)
+  // Restored: it is saved_ already, and the blocks need not be read.
   saved_.resize(stencils_.cells().size());
   withdrawable_ = true;
   const double* fx = stencils_.field(FX);
   const double* fy = stencils_.field(FY);
   const double* fz = stencils_.field(FZ);
   const auto& touched = stencils_.cells();
-  forTouchedForces(
+  if (restored)
+    forTouchedForces(
+        fluid, stencils_,
+        [&](Real* f0, Real* f1, Real* f2, const Stencils::Row& row) {
+          const double *gx = fx + row.compact, *gy = fy + row.compact, *gz = fz + row.compact;
+          const std::array<Real, 3>* sv = saved_.data() + row.first;
+          for (int x = 0; x < row.length; ++x) {
+            f0[x] = sv[x][0] + Real(gx[x]);
+            f1[x] = sv[x][1] + Real(gy[x]);
+            f2[x] = sv[x][2] + Real(gz[x]);
+            local[0] += gx[x];
+            local[1] += gy[x];
+            local[2] += gz[x];
+          }
+        },
+        [&](Real* F, std::ptrdiff_t idx, int i) {
+          const int k = touched[i].compact;
+          F[idx] = saved_[i][0] + Real(fx[k]);
+          F[cells + idx] = saved_[i][1] + Real(fy[k]);
+          F[2 * cells + idx] = saved_[i][2] + Real(fz[k]);
+          local[0] += fx[k];
+          local[1] += fy[k];
+          local[2] += fz[k];
+        });
+  else
+    forTouchedForces(
       fluid, stencils_,
       [&](Real* f0, Real* f1, Real* f2, const Stencils::Row& row) {
         const double *gx = fx + row.compact, *gy = fy + row.compact, *gz = fz + row.compact;

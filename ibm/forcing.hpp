@@ -65,6 +65,12 @@ class Forcing {
   // exactly: with constant body forces a step is withdraw(); apply(); step()
   // and no clearForces() sweep over whole blocks is needed.
   void withdraw(lbm::Fluid<L, Real>& fluid);
+  // withdraw(); apply(fluid, markers), bitwise the same, cheaper: while the
+  // markers keep their cells, the force there after withdraw() is the saved
+  // copy, so it is not written back to the blocks, u* takes its half force
+  // from the copy, and the write-back stores copy + IB force (one pass over
+  // the blocks' force entries instead of three).
+  ForcingReport reapply(lbm::Fluid<L, Real>& fluid, Markers& markers);
   // The stencils are kept while the markers stay put; call this after
   // rewriting cell types in place (moving obstacles), before the next apply.
   void cellTypesChanged() { stencils_.invalidate(); }
@@ -72,7 +78,10 @@ class Forcing {
  private:
   // u* (with the half force already there), rho and zero force into the
   // stencils' scratch fields of every touched cell.
-  void loadMoments(lbm::Fluid<L, Real>& fluid);
+  // restored: the touched cells' force is saved_ (see reapply), read from there.
+  void loadMoments(lbm::Fluid<L, Real>& fluid, bool restored);
+  // apply() once the stencils are built.
+  ForcingReport forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& markers, bool restored);
   // Weighted sums of C scratch fields at every marker this rank computes.
   template <int C>
   void interpolate(const std::array<Field, C>& fields, std::vector<double>& out, MPI_Comm comm);

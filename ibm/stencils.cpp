@@ -27,7 +27,8 @@ Stencils::Stencils(const lbm::Domain& domain, Kernel kernel)
                                   " cells is narrower than the 4-cell stencil");
 }
 
-bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std::vector<const std::uint8_t*>& types) {
+bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std::vector<const std::uint8_t*>& types,
+                     const std::function<void()>& beforeNewLayout) {
   int ranks = 1;
   MPI_Comm_size(domain_.comm(), &ranks);
   const int P = kernel_.points();
@@ -81,6 +82,7 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
     return true;
   }
 
+  if (beforeNewLayout) beforeNewLayout();
   markers_.assign(np, Marker{});
   hasLocal_.assign(np, 0);
   gWeight_.clear();

@@ -33,6 +33,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
+#include <functional>
 #include <vector>
 
 namespace velarium::ibm {
@@ -89,8 +90,10 @@ class Stencils {
   // Rebuilds unless points and types are unchanged since the last build
   // (returns whether anything changed). Markers that stay in their boxes
   // only get new weights; the cells and the layout are kept. A point outside the domain box on a
-  // non-periodic axis throws std::runtime_error.
-  bool build(const std::vector<std::array<double, 3>>& points, const std::vector<const std::uint8_t*>& types);
+  // non-periodic axis throws std::runtime_error. beforeNewLayout, if given, runs just before the
+  // cells and layout are replaced (while cells() and rows() still are the old ones).
+  bool build(const std::vector<std::array<double, 3>>& points, const std::vector<const std::uint8_t*>& types,
+             const std::function<void()>& beforeNewLayout = {});
 
   // Cell types changed in place (same arrays): rebuild at the next build().
   void invalidate() { built_ = false; }

@@ -35,7 +35,11 @@ TEST(Bench, ForcingAgainstFluidStep) {
     rho = 1;
     u = {0.02, 0.001 * (c[1] % 7), 0};
   });
-  ibm::Forcing<L, double> forcing(domain, {ibm::KernelType::Peskin4, 3});
+  // IBM_BENCH_KERNEL=roma3 (or linear2, cosine4) measures another kernel.
+  const char* kernelName = std::getenv("IBM_BENCH_KERNEL");
+  const auto kernel = ibm::kernelFromString(kernelName ? kernelName : "peskin4");
+  ASSERT_TRUE(kernel) << "IBM_BENCH_KERNEL: unknown kernel " << kernelName;
+  ibm::Forcing<L, double> forcing(domain, {*kernel, 3});
   ibm::Markers markers(ibm::plateX(48.3, 0, 96, 0, 96), 1.0);  // 9216 markers
   ibm::Markers twice(ibm::plateX(48.3, 0, 96, 0, 96), 0.5);    // 4 times as many
   const int reps = std::getenv("IBM_BENCH_REPS") ? std::atoi(std::getenv("IBM_BENCH_REPS")) : 6;
@@ -43,38 +47,45 @@ TEST(Bench, ForcingAgainstFluidStep) {
   // time includes the forced kernel there.
   fluid.clearForces();
   forcing.apply(fluid, markers);
+  // IBM_BENCH_PROFILE=N: only N fixed-marker IB steps (for perf record).
+  if (const char* prof = std::getenv("IBM_BENCH_PROFILE")) {
+    for (int r = 0, n = std::atoi(prof); r < n; ++r) {
+      forcing.reapply(fluid, markers);
+    }
+    return;
+  }
   double best = 1e9, bestIb = 1e9, bestIb2 = 1e9, bestMoving = 1e9, bestCrossing = 1e9;
   // No body force here, so withdrawing the last IB force replaces the
   // clearForces() sweep (ibm/forcing.hpp).
   auto timeIb = [&](ibm::Markers& m, double& bestTime) {
     const double t0 = seconds();
-    forcing.withdraw(fluid);
-    forcing.apply(fluid, m);
+    forcing.reapply(fluid, m);  // withdraw(); apply(), fused
     bestTime = std::min(bestTime, seconds() - t0);
   };
   for (int r = 0; r < reps; ++r) {
+    // Markers entering new cells: the stencils are rebuilt.
+    for (auto& x : markers.position) x[0] += (r % 2 ? -0.5 : 0.5);
+    timeIb(markers, bestCrossing);
     // A membrane moves every step, mostly a fraction of a cell: markers
-    // shifted within their kernel boxes get new weights only.
+    // shifted within their kernel boxes get new weights only (timed right
+    // after a build for these markers, not after the 4x set's).
     for (auto& x : markers.position) x[0] += (r % 2 ? -1e-7 : 1e-7);
     timeIb(markers, bestMoving);
     double t0 = seconds();
     fluid.step();
     best = std::min(best, seconds() - t0);
     timeIb(markers, bestIb);  // fixed: stencils reused
-    // Markers entering new cells: the stencils are rebuilt.
-    for (auto& x : markers.position) x[0] += (r % 2 ? -0.5 : 0.5);
-    timeIb(markers, bestCrossing);
-    timeIb(twice, bestIb2);  // 4x the markers, rebuilt
+    timeIb(twice, bestIb2);   // 4x the markers, rebuilt
   }
   int rank = 0;
   MPI_Comm_rank(MPI_COMM_WORLD, &rank);
   if (rank == 0)
-    std::printf("%ld cells, %d markers: fluid step %.4f s; IB (3 iterations) fixed %.4f s = %.1f %%, moving within "
-                "cells %.4f s = %.1f %%, entering new cells %.4f s = %.1f %%; %d markers rebuilt %.4f s (x%.2f for x4 "
-                "markers)\n",
-                domain.allocatedCells(), markers.size(), best, bestIb, 100 * bestIb / best, bestMoving,
-                100 * bestMoving / best, bestCrossing, 100 * bestCrossing / best, twice.size(), bestIb2,
-                bestIb2 / bestCrossing);
+    std::printf("%ld cells, %d markers, %s: fluid step %.2f ms; IB (3 iterations) fixed %.2f ms = %.1f %%, moving "
+                "within cells %.2f ms = %.1f %%, entering new cells %.2f ms = %.1f %%; %d markers rebuilt %.2f ms (x%.2f "
+                "for x4 markers)\n",
+                domain.allocatedCells(), markers.size(), ibm::toString(*kernel), 1e3 * best, 1e3 * bestIb,
+                100 * bestIb / best, 1e3 * bestMoving, 100 * bestMoving / best, 1e3 * bestCrossing,
+                100 * bestCrossing / best, twice.size(), 1e3 * bestIb2, bestIb2 / bestCrossing);
   RecordProperty("ib_fraction", std::to_string(bestMoving / best));
   // Issue 5 asks at most 10 % of a fluid step; reported, not asserted: the
   // measured ratio is above it (see ibm/README). Binning must stay linear:

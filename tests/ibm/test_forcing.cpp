@@ -213,10 +213,14 @@ TEST(Forcing, SmallMoveEqualsFreshBuild) {
 }
 
 // withdraw() restores the force arrays exactly, so with a constant body
-// force "withdraw, apply" equals "clear, add the body force, apply" bitwise.
+// force "withdraw, apply" equals "clear, add the body force, apply" bitwise,
+// and so does reapply() (the two fused) with markers at rest, moving within
+// their cells and entering new ones; so do the force arrays.
 TEST(Forcing, WithdrawEqualsClearAndReAdd) {
   lbm::Domain domain(kSpec, MPI_COMM_WORLD);
-  auto history = [&](bool withdraw) {
+  enum Mode { Clear, Withdraw, Reapply };
+  std::vector<std::vector<double>> cellForces;
+  auto history = [&](Mode mode) {
     lbm::Fluid<L, double> fluid(domain, {}, channel());
     initFlow(fluid);
     ibm::Forcing<L, double> forcing(domain, {ibm::KernelType::Peskin4, 3});
@@ -231,20 +235,36 @@ TEST(Forcing, WithdrawEqualsClearAndReAdd) {
     fluid.clearForces();
     addBody();
     std::vector<std::array<double, 3>> out;
-    for (int t = 0; t < 4; ++t) {
-      if (withdraw) {
-        forcing.withdraw(fluid);
-      } else {
+    for (int t = 0; t < 8; ++t) {
+      // Steps 0-2 at rest, 3-4 within the cells, 5 into new cells, then at rest.
+      if (t == 3 || t == 4)
+        for (auto& x : markers.position) x[1] += 1e-6;
+      if (t == 5)
+        for (auto& x : markers.position) x[1] += 0.6;
+      if (mode == Clear) {
         fluid.clearForces();
         addBody();
       }
-      forcing.apply(fluid, markers);
+      if (mode == Reapply) {
+        forcing.reapply(fluid, markers);
+      } else {
+        if (mode == Withdraw) forcing.withdraw(fluid);
+        forcing.apply(fluid, markers);
+      }
       fluid.step();
       out.insert(out.end(), markers.force.begin(), markers.force.end());
     }
+    std::vector<double> F;
+    for (std::size_t lb = 0; lb < fluid.blocks().size(); ++lb)
+      F.insert(F.end(), fluid.force(int(lb)), fluid.force(int(lb)) + 3 * fluid.shape().cells);
+    cellForces.push_back(F);
     return out;
   };
-  const auto a = history(true), b = history(false);
+  const auto a = history(Withdraw), b = history(Clear), c = history(Reapply);
   ASSERT_EQ(a.size(), b.size());
+  ASSERT_EQ(a.size(), c.size());
   EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])));
+  EXPECT_EQ(0, std::memcmp(a.data(), c.data(), a.size() * sizeof(a[0])));
+  EXPECT_EQ(0, std::memcmp(cellForces[0].data(), cellForces[1].data(), cellForces[0].size() * sizeof(double)));
+  EXPECT_EQ(0, std::memcmp(cellForces[0].data(), cellForces[2].data(), cellForces[0].size() * sizeof(double)));
 }
