@@ -41,46 +41,84 @@ std::array<double, 4> densityMomentum(lbm::Block<Real>& b, const lbm::BlockShape
   return {r, jx, jy, jz};
 }
 
+// Four consecutive values as doubles.
+template <class Real>
+inline simd::v4 load4(const Real* p) {
+  if constexpr (sizeof(Real) == sizeof(double)) return simd::load(p);
+  else return simd::v4{double(p[0]), double(p[1]), double(p[2]), double(p[3])};
+}
+
 // The same for a row of `len` cells from idx whose neighbours are all fluid
-// (no boundary rules): each population is one contiguous read per row, so the
-// loops vectorize. Sums in the order of densityMomentum (r = 1 + f0 + f1 ...;
-// a zero velocity component adds nothing, -1 subtracts), so the result is
-// bitwise the same whichever path a cell takes.
-// The row's force: component c of cell x at F[c * comp + x * Step] (the
-// block's arrays: comp = cells, Step 1; a saved copy: comp 1, Step 3), or none.
+// (no boundary rules): each population is one contiguous read per row, four
+// cells at a time in registers (the tail cell by cell). Sums in the order of
+// densityMomentum (r = 1 + f0 + f1 ...; a zero velocity component adds
+// nothing, -1 subtracts; lane-wise IEEE), so the result is bitwise the same
+// whichever path a cell takes. The row's force: component c of cell x at
+// F[c * comp + x * Step] (the block's arrays: comp = cells, Step 1; a saved
+// copy: comp 1, Step 3), or none.
 template <class L, class Real, bool OddNext, int Step>
 void rowMoments(const lbm::Block<Real>& b, const lbm::BlockShape& shape, std::ptrdiff_t idx, int len, double* ux,
                 double* uy, double* uz, double* rho, double* rinv2, const Real* F, std::size_t comp) {
   const std::size_t cells = shape.cells;
-  for (int x = 0; x < len; ++x) {
-    rho[x] = 1;
-    ux[x] = uy[x] = uz[x] = 0;
+  auto pop = [&]<int i>(int x) {
+    return OddNext ? b.pop(L::opposite[i], cells) + (idx + x - lbm::linkOffset<L>(shape, i)) : b.pop(i, cells) + idx + x;
+  };
+  int x = 0;
+  for (; x + 4 <= len; x += 4) {
+    simd::v4 r = {1, 1, 1, 1}, jx = {0, 0, 0, 0}, jy = jx, jz = jx;
+    lbm::staticFor<L::Q>([&]<int i>() {
+      const simd::v4 v = load4(pop.template operator()<i>(x));
+      constexpr int cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
+      r += v;
+      if constexpr (cx > 0) jx += v;
+      if constexpr (cx < 0) jx -= v;
+      if constexpr (cy > 0) jy += v;
+      if constexpr (cy < 0) jy -= v;
+      if constexpr (cz > 0) jz += v;
+      if constexpr (cz < 0) jz -= v;
+    });
+    if (F) {
+      const Real* f = F + x * Step;
+      if constexpr (Step == 1) {
+        jx += 0.5 * load4(f);
+        jy += 0.5 * load4(f + comp);
+        jz += 0.5 * load4(f + 2 * comp);
+      } else {
+        jx += 0.5 * simd::v4{double(f[0]), double(f[Step]), double(f[2 * Step]), double(f[3 * Step])};
+        jy += 0.5 * simd::v4{double(f[comp]), double(f[comp + Step]), double(f[comp + 2 * Step]),
+                             double(f[comp + 3 * Step])};
+        jz += 0.5 * simd::v4{double(f[2 * comp]), double(f[2 * comp + Step]), double(f[2 * comp + 2 * Step]),
+                             double(f[2 * comp + 3 * Step])};
+      }
+    }
+    simd::store(ux + x, jx / r);
+    simd::store(uy + x, jy / r);
+    simd::store(uz + x, jz / r);
+    simd::store(rho + x, r);
+    simd::store(rinv2 + x, 1 / (2 * r));
   }
-  lbm::staticFor<L::Q>([&]<int i>() {
-    const Real* f = OddNext ? b.pop(L::opposite[i], cells) + (idx - lbm::linkOffset<L>(shape, i)) : b.pop(i, cells) + idx;
-    constexpr int cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
-    for (int x = 0; x < len; ++x) {
-      const double v = double(f[x]);
-      rho[x] += v;
-      if constexpr (cx > 0) ux[x] += v;
-      if constexpr (cx < 0) ux[x] -= v;
-      if constexpr (cy > 0) uy[x] += v;
-      if constexpr (cy < 0) uy[x] -= v;
-      if constexpr (cz > 0) uz[x] += v;
-      if constexpr (cz < 0) uz[x] -= v;
+  for (; x < len; ++x) {
+    double r = 1, jx = 0, jy = 0, jz = 0;
+    lbm::staticFor<L::Q>([&]<int i>() {
+      const double v = double(*pop.template operator()<i>(x));
+      constexpr int cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
+      r += v;
+      if constexpr (cx > 0) jx += v;
+      if constexpr (cx < 0) jx -= v;
+      if constexpr (cy > 0) jy += v;
+      if constexpr (cy < 0) jy -= v;
+      if constexpr (cz > 0) jz += v;
+      if constexpr (cz < 0) jz -= v;
+    });
+    if (F) {
+      jx += 0.5 * double(F[x * Step]);
+      jy += 0.5 * double(F[comp + x * Step]);
+      jz += 0.5 * double(F[2 * comp + x * Step]);
     }
-  });
-  if (F)
-    for (int x = 0; x < len; ++x) {
-      ux[x] += 0.5 * double(F[x * Step]);
-      uy[x] += 0.5 * double(F[comp + x * Step]);
-      uz[x] += 0.5 * double(F[2 * comp + x * Step]);
-    }
-  for (int x = 0; x < len; ++x) {
-    const double r = rho[x];
-    ux[x] = ux[x] / r;
-    uy[x] = uy[x] / r;
-    uz[x] = uz[x] / r;
+    ux[x] = jx / r;
+    uy[x] = jy / r;
+    uz[x] = jz / r;
+    rho[x] = r;
     rinv2[x] = 1 / (2 * r);
   }
 }

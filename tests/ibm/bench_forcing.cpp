@@ -9,7 +9,9 @@
 
 #include <ctime>
 #include <cstdio>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <string>
 
 using namespace velarium;
@@ -47,6 +49,25 @@ TEST(Bench, ForcingAgainstFluidStep) {
   // time includes the forced kernel there.
   fluid.clearForces();
   forcing.apply(fluid, markers);
+  // IBM_BENCH_CHECK=1: a hash of the marker forces of a few steps (at rest,
+  // moving, entering new cells; both parities) to compare two builds bitwise.
+  if (std::getenv("IBM_BENCH_CHECK")) {
+    std::uint64_t h = 1469598103934665603ull;
+    for (int t = 0; t < 6; ++t) {
+      if (t == 2) for (auto& x : markers.position) x[0] += 1e-7;
+      if (t == 4) for (auto& x : markers.position) x[0] += 0.5;
+      forcing.reapply(fluid, markers);
+      fluid.step();
+      for (const auto& f : markers.force)
+        for (double v : f) {
+          std::uint64_t u;
+          std::memcpy(&u, &v, 8);
+          h = (h ^ u) * 1099511628211ull;
+        }
+    }
+    std::printf("check %016llx\n", (unsigned long long)h);
+    return;
+  }
   // IBM_BENCH_PROFILE=N: only N fixed-marker IB steps (for perf record).
   if (const char* prof = std::getenv("IBM_BENCH_PROFILE")) {
     for (int r = 0, n = std::atoi(prof); r < n; ++r) {
