@@ -12,7 +12,7 @@
 namespace velarium::ibm {
 
 Stencils::Stencils(const lbm::Domain& domain, Kernel kernel)
-    : domain_(domain), kernel_(kernel), shape_(domain.spec().blockSize), rank_(domain.rank()) {
+    : domain_(domain), kernel_(kernel), points_(kernel.points()), shape_(domain.spec().blockSize), rank_(domain.rank()) {
   localOf_.assign(domain.allBlocks().size(), -1);
   const auto& local = domain.localBlocks();
   for (std::size_t i = 0; i < local.size(); ++i) localOf_[local[i]] = int(i);
@@ -94,7 +94,7 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
   fastRows_ = 0;
 
   // Pass 1: kernel weights, kind of stencil, and marks on the touched cells
-  // (1: a kernel cell, 2: padding of a narrow kernel's fast box).
+  // (1: a kernel cell, 2: x padding of a narrow kernel's fast rows).
   std::vector<std::uint8_t>& touched = touchedBlocks_;
   touched.assign(mark_.size(), 0);
   auto marks = [&](int lb) {
@@ -123,23 +123,22 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
         bc[a][j] = int(c / n);
         lc[a][j] = int(c - long(bc[a][j]) * n) + 1;
       }
-    // Fast candidate: every x row of the 4^3 box contiguous inside one local
-    // block's interior (the rows may lie in different blocks: the compact
-    // row offsets do not care), kernel cells fluid.
+    // Fast candidate: every x row of the box (P x P rows, each 4 cells wide,
+    // narrow kernels padded in x only) contiguous inside one local block's
+    // interior (the rows may lie in different blocks: the compact row
+    // offsets do not care), kernel cells fluid.
     bool fast = bc[0][0] >= 0;
     for (int j = 1; j < 4 && fast; ++j)
       if (bc[0][j] != bc[0][0] || lc[0][j] != lc[0][0] + j) fast = false;
-    // Narrow kernels (padded boxes) keep the whole box in one block: their
-    // padding rows across a block face broke 1 vs 2 ranks (linear2).
     for (int a = 1; a < 3 && fast; ++a)
-      for (int j = 0; j < 4; ++j)
-        if (bc[a][j] < 0 || (P < 4 && (bc[a][j] != bc[a][0] || lc[a][j] != lc[a][0] + j))) fast = false;
+      for (int j = 0; j < P; ++j)
+        if (bc[a][j] < 0) fast = false;
     std::array<int, 16> rowBlock;
     std::array<std::ptrdiff_t, 16> rowCell;
     std::array<int, 3> lastB{-1, -1, -1};
     int lastLb = -1;
-    for (int jz = 0; jz < 4 && fast; ++jz)
-      for (int jy = 0; jy < 4 && fast; ++jy) {
+    for (int jz = 0; jz < P && fast; ++jz)
+      for (int jy = 0; jy < P && fast; ++jy) {
         const std::array<int, 3> b{bc[0][0], bc[1][jy], bc[2][jz]};
         if (b != lastB) {
           const auto id = domain_.neighbor(b, {0, 0, 0});
@@ -154,12 +153,11 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
         const std::ptrdiff_t r = shape_.index(lc[0][0], lc[1][jy], lc[2][jz]);
         rowBlock[jy + 4 * jz] = lb;
         rowCell[jy + 4 * jz] = r;
-        if (jy < P && jz < P)
-          for (int jx = 0; jx < P; ++jx)
-            if (lbm::CellType(types[lb][r + jx]) != lbm::CellType::Fluid) {
-              fast = false;
-              break;
-            }
+        for (int jx = 0; jx < P; ++jx)
+          if (lbm::CellType(types[lb][r + jx]) != lbm::CellType::Fluid) {
+            fast = false;
+            break;
+          }
       }
     if (fast) {
       fastBlock_.resize(std::size_t(fastRows_) + 16);
@@ -170,11 +168,13 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
       for (int jz = 0; jz < 4; ++jz)
         for (int jy = 0; jy < 4; ++jy) {
           const int k = jy + 4 * jz;
+          fastBlock_[fastRows_ + k] = -1;  // no row (narrow kernel)
+          if (jy >= P || jz >= P) continue;
           fastBlock_[fastRows_ + k] = rowBlock[k];
           fastBase_[fastRows_ + k] = rowCell[k];
           std::uint8_t* r = marks(rowBlock[k]) + rowCell[k];
           for (int jx = 0; jx < 4; ++jx)
-            if (jx < P && jy < P && jz < P) r[jx] = 1;
+            if (jx < P) r[jx] = 1;
             else if (!r[jx]) r[jx] = 2;
         }
       fastRows_ += 16;
@@ -284,7 +284,8 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
     Marker& m = markers_[p];
     if (m.general < 0 && m.owner == rank_) {
       const int first = m.row[0];
-      for (int k = 0; k < 16; ++k) m.row[k] = compact(fastBlock_[first + k], fastBase_[first + k]);
+      for (int k = 0; k < 16; ++k)
+        m.row[k] = fastBlock_[first + k] < 0 ? 0 : compact(fastBlock_[first + k], fastBase_[first + k]);
     } else if (m.general >= 0) {
       const std::size_t g = std::size_t(m.general) * kSlots;
       for (int k = 0; k < kSlots; ++k)

@@ -7,11 +7,12 @@
 // that rewrites cell types in place calls invalidate()).
 //
 // Every stencil is a 4 x 4 x 4 box of cells (narrower kernels get zero
-// weights in the padding). A slot weight is phi_x * (phi_y * phi_z), and
+// weights in the padding; a fast one has only its P x P kernel rows, padded
+// to 4 cells in x). A slot weight is phi_x * (phi_y * phi_z), and
 // every weighted sum over a stencil runs in one canonical order: one partial
 // sum per x lane over (z, y), then (lane0 + lane1) + (lane2 + lane3). Three
 // kinds of marker share that order, so they agree bitwise:
-//  - fast: each x row of the box lies inside one local block's interior
+//  - fast: each x row of the box (of the kernel's P x P rows) lies inside one local block's interior
 //    (the 16 rows may be in different local blocks: a plate crossing block
 //    faces in y or z stays fast) and its kernel cells are all fluid; only
 //    the 16 rows' compact offsets and the 12 phi values are kept, and each
@@ -61,7 +62,7 @@ class Stencils {
 
   struct Marker {
     std::array<double, 12> phi{};  // phi[4 a + j], axis a, lane j
-    std::array<int, 16> row{};     // fast: compact index of slot (0, jy, jz) at jy + 4 jz
+    std::array<int, 16> row{};     // fast: compact index of slot (0, jy, jz) at jy + 4 jz (jy, jz < P)
     int general = -1;              // general: slot data at general * 64
     int owner = -1;                // rank that computes it (-1: no fluid anywhere)
     int split = -1;                // split: position among the split markers
@@ -136,9 +137,26 @@ class Stencils {
 
  private:
   const double* fieldPtr(Field f) const { return fields_.data() + std::size_t(f) * stride_; }
+  // body(jy, jz) over a fast marker's rows, in the canonical (z, y) order;
+  // skipping the zero-weight padding rows of a narrow kernel changes no sum
+  // (a lane sum starts at +0, so adding +-0 leaves it as it is).
+  template <class Body>
+  void forRows(Body&& body) const {
+    switch (points_) {
+      case 2: rowsOf<2>(body); break;
+      case 3: rowsOf<3>(body); break;
+      default: rowsOf<4>(body);
+    }
+  }
+  template <int P, class Body>
+  static void rowsOf(Body& body) {
+    for (int jz = 0; jz < P; ++jz)
+      for (int jy = 0; jy < P; ++jy) body(jy, jz);
+  }
 
   const lbm::Domain& domain_;
   Kernel kernel_;
+  int points_;  // cells per axis of the kernel's support (P)
   lbm::BlockShape shape_;
   int rank_ = 0;
   std::vector<int> localOf_;                 // global block id -> local index or -1
@@ -186,13 +204,12 @@ void Stencils::sum(int p, const std::array<Field, C>& fields, double* out) {
     const simd::v4 px = simd::load(phx);
     simd::v4 vacc[C];
     for (int c = 0; c < C; ++c) vacc[c] = simd::v4{0, 0, 0, 0};
-    for (int jz = 0; jz < 4; ++jz)
-      for (int jy = 0; jy < 4; ++jy) {
-        const double wyz = phy[jy] * phz[jz];
-        const simd::v4 w = px * wyz;
-        const int row = m.row[jy + 4 * jz];
-        for (int c = 0; c < C; ++c) vacc[c] += w * simd::load(f[c] + row);
-      }
+    forRows([&](int jy, int jz) {
+      const double wyz = phy[jy] * phz[jz];
+      const simd::v4 w = px * wyz;
+      const int row = m.row[jy + 4 * jz];
+      for (int c = 0; c < C; ++c) vacc[c] += w * simd::load(f[c] + row);
+    });
     for (int c = 0; c < C; ++c)
       for (int j = 0; j < 4; ++j) acc[c][j] = vacc[c][j];
   } else {
@@ -233,13 +250,12 @@ inline void Stencils::velocity(int p, double* out) const {
   if (m.general < 0) {
     const simd::v4 px = simd::load(m.phi.data());
     simd::v4 vacc[3] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
-    for (int jz = 0; jz < 4; ++jz)
-      for (int jy = 0; jy < 4; ++jy) {
-        const simd::v4 w = px * (m.phi[4 + jy] * m.phi[8 + jz]);
-        const int i = m.row[jy + 4 * jz];
-        const simd::v4 wr = w * simd::load(r2 + i);
-        for (int c = 0; c < 3; ++c) vacc[c] += wr * simd::load(f[c] + i);
-      }
+    forRows([&](int jy, int jz) {
+      const simd::v4 w = px * (m.phi[4 + jy] * m.phi[8 + jz]);
+      const int i = m.row[jy + 4 * jz];
+      const simd::v4 wr = w * simd::load(r2 + i);
+      for (int c = 0; c < 3; ++c) vacc[c] += wr * simd::load(f[c] + i);
+    });
     for (int c = 0; c < 3; ++c)
       for (int j = 0; j < 4; ++j) acc[c][j] = vacc[c][j];
   } else {
@@ -272,15 +288,14 @@ inline void Stencils::spread(int p, const std::array<double, 3>& dF, double scal
   double* fz = field(FZ);
   if (m.general < 0) {
     const simd::v4 px = simd::load(m.phi.data());
-    for (int jz = 0; jz < 4; ++jz)
-      for (int jy = 0; jy < 4; ++jy) {
-        const double wyz = m.phi[4 + jy] * m.phi[8 + jz];
-        const int i = m.row[jy + 4 * jz];
-        const simd::v4 ws = (px * wyz) * scale;
-        simd::store(fx + i, simd::load(fx + i) + dF[0] * ws);
-        simd::store(fy + i, simd::load(fy + i) + dF[1] * ws);
-        simd::store(fz + i, simd::load(fz + i) + dF[2] * ws);
-      }
+    forRows([&](int jy, int jz) {
+      const double wyz = m.phi[4 + jy] * m.phi[8 + jz];
+      const int i = m.row[jy + 4 * jz];
+      const simd::v4 ws = (px * wyz) * scale;
+      simd::store(fx + i, simd::load(fx + i) + dF[0] * ws);
+      simd::store(fy + i, simd::load(fy + i) + dF[1] * ws);
+      simd::store(fz + i, simd::load(fz + i) + dF[2] * ws);
+    });
     return;
   }
   const std::size_t g = std::size_t(m.general) * kSlots;
