@@ -50,7 +50,7 @@ inline simd::v4 load4(const Real* p) {
 
 // The same for a row of `len` cells from idx whose neighbours are all fluid
 // (no boundary rules): each population is one contiguous read per row, four
-// cells at a time in registers (the tail cell by cell). Sums in the order of
+// cells at a time in registers. Sums in the order of
 // densityMomentum (r = 1 + f0 + f1 ...; a zero velocity component adds
 // nothing, -1 subtracts; lane-wise IEEE), so the result is bitwise the same
 // whichever path a cell takes. The row's force: component c of cell x at
@@ -63,8 +63,10 @@ void rowMoments(const lbm::Block<Real>& b, const lbm::BlockShape& shape, std::pt
   auto pop = [&]<int i>(int x) {
     return OddNext ? b.pop(L::opposite[i], cells) + (idx + x - lbm::linkOffset<L>(shape, i)) : b.pop(i, cells) + idx + x;
   };
-  int x = 0;
-  for (; x + 4 <= len; x += 4) {
+  // Four cells from x; lanes >= n (the tail, n < 4) read the populations of
+  // the cells after the row (they exist: interior rows have ghosts around),
+  // take no force, and are not stored.
+  auto chunk = [&](int x, int n) {
     simd::v4 r = {1, 1, 1, 1}, jx = {0, 0, 0, 0}, jy = jx, jz = jx;
     lbm::staticFor<L::Q>([&]<int i>() {
       const simd::v4 v = load4(pop.template operator()<i>(x));
@@ -79,48 +81,42 @@ void rowMoments(const lbm::Block<Real>& b, const lbm::BlockShape& shape, std::pt
     });
     if (F) {
       const Real* f = F + x * Step;
-      if constexpr (Step == 1) {
+      if (Step == 1 && n == 4) {
         jx += 0.5 * load4(f);
         jy += 0.5 * load4(f + comp);
         jz += 0.5 * load4(f + 2 * comp);
       } else {
-        jx += 0.5 * simd::v4{double(f[0]), double(f[Step]), double(f[2 * Step]), double(f[3 * Step])};
-        jy += 0.5 * simd::v4{double(f[comp]), double(f[comp + Step]), double(f[comp + 2 * Step]),
-                             double(f[comp + 3 * Step])};
-        jz += 0.5 * simd::v4{double(f[2 * comp]), double(f[2 * comp + Step]), double(f[2 * comp + 2 * Step]),
-                             double(f[2 * comp + 3 * Step])};
+        simd::v4 gx = {0, 0, 0, 0}, gy = gx, gz = gx;
+        for (int l = 0; l < n; ++l) {
+          gx[l] = double(f[l * Step]);
+          gy[l] = double(f[comp + l * Step]);
+          gz[l] = double(f[2 * comp + l * Step]);
+        }
+        jx += 0.5 * gx;
+        jy += 0.5 * gy;
+        jz += 0.5 * gz;
       }
     }
-    simd::store(ux + x, jx / r);
-    simd::store(uy + x, jy / r);
-    simd::store(uz + x, jz / r);
-    simd::store(rho + x, r);
-    simd::store(rinv2 + x, 1 / (2 * r));
-  }
-  for (; x < len; ++x) {
-    double r = 1, jx = 0, jy = 0, jz = 0;
-    lbm::staticFor<L::Q>([&]<int i>() {
-      const double v = double(*pop.template operator()<i>(x));
-      constexpr int cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
-      r += v;
-      if constexpr (cx > 0) jx += v;
-      if constexpr (cx < 0) jx -= v;
-      if constexpr (cy > 0) jy += v;
-      if constexpr (cy < 0) jy -= v;
-      if constexpr (cz > 0) jz += v;
-      if constexpr (cz < 0) jz -= v;
-    });
-    if (F) {
-      jx += 0.5 * double(F[x * Step]);
-      jy += 0.5 * double(F[comp + x * Step]);
-      jz += 0.5 * double(F[2 * comp + x * Step]);
+    const simd::v4 vx = jx / r, vy = jy / r, vz = jz / r, v2 = 1 / (2 * r);
+    if (n == 4) {
+      simd::store(ux + x, vx);
+      simd::store(uy + x, vy);
+      simd::store(uz + x, vz);
+      simd::store(rho + x, r);
+      simd::store(rinv2 + x, v2);
+      return;
     }
-    ux[x] = jx / r;
-    uy[x] = jy / r;
-    uz[x] = jz / r;
-    rho[x] = r;
-    rinv2[x] = 1 / (2 * r);
-  }
+    for (int l = 0; l < n; ++l) {
+      ux[x + l] = vx[l];
+      uy[x + l] = vy[l];
+      uz[x + l] = vz[l];
+      rho[x + l] = r[l];
+      rinv2[x + l] = v2[l];
+    }
+  };
+  int x = 0;
+  for (; x + 4 <= len; x += 4) chunk(x, 4);
+  if (x < len) chunk(x, len - x);
 }
 
 // The touched cells' force entries of the fluid, row by row: a row whose
@@ -189,11 +185,14 @@ void Forcing<L, Real>::loadMoments(lbm::Fluid<L, Real>& fluid, bool restored) {
   for (long q = 0; q < nr; ++q) {
     const auto& row = rows[q];
     const auto& b = fluid.blocks()[row.block];
-    if (row.interior) {
+    // Restored (reapply): the blocks still hold the last IB force on the
+    // kernel cells; a row with gaps (cells that are no kernel cells) takes
+    // its kernel cells one by one from saved_, the gaps keep finite zeros.
+    const bool whole = row.last - row.first == row.length;
+    if (row.interior && (whole || !restored)) {
       const int k = row.compact;
       double *rx = ux + k, *ry = uy + k, *rz = uz + k, *rr = rho + k, *r2 = rinv2 + k;
-      // The saved copy covers the kernel cells only: rows with padding read the blocks.
-      if (restored && row.last - row.first == row.length) {
+      if (restored) {
         const Real* F = saved_[row.first].data();
         if (oddNext) rowMoments<L, Real, true, 3>(b, shape, row.index, row.length, rx, ry, rz, rr, r2, F, 1);
         else rowMoments<L, Real, false, 3>(b, shape, row.index, row.length, rx, ry, rz, rr, r2, F, 1);

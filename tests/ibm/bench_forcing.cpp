@@ -50,13 +50,19 @@ TEST(Bench, ForcingAgainstFluidStep) {
   fluid.clearForces();
   forcing.apply(fluid, markers);
   // IBM_BENCH_CHECK=1: a hash of the marker forces of a few steps (at rest,
-  // moving, entering new cells; both parities) to compare two builds bitwise.
+  // moving, entering new cells; both parities) to compare two builds bitwise
+  // (=2: withdraw(); apply() instead of reapply()).
   if (std::getenv("IBM_BENCH_CHECK")) {
     std::uint64_t h = 1469598103934665603ull;
     for (int t = 0; t < 6; ++t) {
       if (t == 2) for (auto& x : markers.position) x[0] += 1e-7;
       if (t == 4) for (auto& x : markers.position) x[0] += 0.5;
-      forcing.reapply(fluid, markers);
+      if (std::atoi(std::getenv("IBM_BENCH_CHECK")) == 2) {  // the unfused pair
+        forcing.withdraw(fluid);
+        forcing.apply(fluid, markers);
+      } else {
+        forcing.reapply(fluid, markers);
+      }
       fluid.step();
       for (const auto& f : markers.force)
         for (double v : f) {
@@ -66,6 +72,8 @@ TEST(Bench, ForcingAgainstFluidStep) {
         }
     }
     std::printf("check %016llx\n", (unsigned long long)h);
+    if (std::getenv("IBM_BENCH_DUMP"))
+      for (const auto& f : markers.force) std::printf("%.17g %.17g %.17g\n", f[0], f[1], f[2]);
     return;
   }
   // IBM_BENCH_PROFILE=N: only N fixed-marker IB steps (for perf record).

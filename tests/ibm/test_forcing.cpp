@@ -215,16 +215,26 @@ TEST(Forcing, SmallMoveEqualsFreshBuild) {
 // withdraw() restores the force arrays exactly, so with a constant body
 // force "withdraw, apply" equals "clear, add the body force, apply" bitwise,
 // and so does reapply() (the two fused) with markers at rest, moving within
-// their cells and entering new ones; so do the force arrays.
+// their cells and entering new ones; so do the force arrays. Every kernel;
+// a second plate, normal to x, leaves gaps in the x rows it shares with the
+// tilted one.
 TEST(Forcing, WithdrawEqualsClearAndReAdd) {
   lbm::Domain domain(kSpec, MPI_COMM_WORLD);
   enum Mode { Clear, Withdraw, Reapply };
+  ibm::Surface surface = tiltedPlate();
+  const int n0 = int(surface.nodes.size());
+  for (const auto& p : std::vector<std::array<double, 3>>{{13.6, 1.2, 3.4}, {13.6, 6.3, 3.4}, {13.6, 6.3, 7.9}, {13.6, 1.2, 7.9}}) {
+    surface.nodes.push_back(p);
+    surface.velocities.push_back({0, 0.003, 0});
+  }
+  surface.quads.push_back({n0, n0 + 1, n0 + 2, n0 + 3});
   std::vector<std::vector<double>> cellForces;
+  ibm::KernelType kernel = ibm::KernelType::Peskin4;
   auto history = [&](Mode mode) {
     lbm::Fluid<L, double> fluid(domain, {}, channel());
     initFlow(fluid);
-    ibm::Forcing<L, double> forcing(domain, {ibm::KernelType::Peskin4, 3});
-    ibm::Markers markers(tiltedPlate(), 0.7);
+    ibm::Forcing<L, double> forcing(domain, {kernel, 3});
+    ibm::Markers markers(surface, 0.7);
     const double g = 1e-5;
     auto addBody = [&] {
       for (std::size_t lb = 0; lb < fluid.blocks().size(); ++lb) {
@@ -260,11 +270,16 @@ TEST(Forcing, WithdrawEqualsClearAndReAdd) {
     cellForces.push_back(F);
     return out;
   };
-  const auto a = history(Withdraw), b = history(Clear), c = history(Reapply);
-  ASSERT_EQ(a.size(), b.size());
-  ASSERT_EQ(a.size(), c.size());
-  EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])));
-  EXPECT_EQ(0, std::memcmp(a.data(), c.data(), a.size() * sizeof(a[0])));
-  EXPECT_EQ(0, std::memcmp(cellForces[0].data(), cellForces[1].data(), cellForces[0].size() * sizeof(double)));
-  EXPECT_EQ(0, std::memcmp(cellForces[0].data(), cellForces[2].data(), cellForces[0].size() * sizeof(double)));
+  for (auto k : {ibm::KernelType::Peskin4, ibm::KernelType::Roma3, ibm::KernelType::Linear2, ibm::KernelType::Cosine4}) {
+    SCOPED_TRACE(ibm::toString(k));
+    kernel = k;
+    cellForces.clear();
+    const auto a = history(Withdraw), b = history(Clear), c = history(Reapply);
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_EQ(a.size(), c.size());
+    EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])));
+    EXPECT_EQ(0, std::memcmp(a.data(), c.data(), a.size() * sizeof(a[0])));
+    EXPECT_EQ(0, std::memcmp(cellForces[0].data(), cellForces[1].data(), cellForces[0].size() * sizeof(double)));
+    EXPECT_EQ(0, std::memcmp(cellForces[0].data(), cellForces[2].data(), cellForces[0].size() * sizeof(double)));
+  }
 }
