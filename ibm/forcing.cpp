@@ -185,22 +185,33 @@ void Forcing<L, Real>::loadMoments(lbm::Fluid<L, Real>& fluid, bool restored) {
   for (long q = 0; q < nr; ++q) {
     const auto& row = rows[q];
     const auto& b = fluid.blocks()[row.block];
-    // Restored (reapply): the blocks still hold the last IB force on the
-    // kernel cells; a row with gaps (cells that are no kernel cells) takes
-    // its kernel cells one by one from saved_, the gaps keep finite zeros.
-    const bool whole = row.last - row.first == row.length;
-    if (row.interior && (whole || !restored)) {
+    if (row.interior) {
       const int k = row.compact;
       double *rx = ux + k, *ry = uy + k, *rz = uz + k, *rr = rho + k, *r2 = rinv2 + k;
-      if (restored) {
+      const std::size_t n = shape.cells;
+      if (!restored) {
+        const Real* F = b.force.empty() ? nullptr : b.force.data() + row.index;
+        if (oddNext) rowMoments<L, Real, true, 1>(b, shape, row.index, row.length, rx, ry, rz, rr, r2, F, n);
+        else rowMoments<L, Real, false, 1>(b, shape, row.index, row.length, rx, ry, rz, rr, r2, F, n);
+      } else if (row.last - row.first == row.length) {
         const Real* F = saved_[row.first].data();
         if (oddNext) rowMoments<L, Real, true, 3>(b, shape, row.index, row.length, rx, ry, rz, rr, r2, F, 1);
         else rowMoments<L, Real, false, 3>(b, shape, row.index, row.length, rx, ry, rz, rr, r2, F, 1);
       } else {
-        const Real* F = b.force.empty() ? nullptr : b.force.data() + row.index;
-        const std::size_t n = shape.cells;
-        if (oddNext) rowMoments<L, Real, true, 1>(b, shape, row.index, row.length, rx, ry, rz, rr, r2, F, n);
-        else rowMoments<L, Real, false, 1>(b, shape, row.index, row.length, rx, ry, rz, rr, r2, F, n);
+        // Restored, a row with gaps (padding of a narrow kernel, cells between
+        // two supports): the blocks still hold the last IB force on its kernel
+        // cells, so the row's force comes from saved_ and the gaps get zero
+        // (their values only meet zero weights: any finite value will do).
+        thread_local std::vector<Real> gapped;
+        const int len = row.length;
+        gapped.assign(3 * std::size_t(len), Real(0));
+        for (int c = row.first; c < row.last; ++c) {
+          const int x = cells[c].compact - k;
+          for (int d = 0; d < 3; ++d) gapped[d * len + x] = saved_[c][d];
+        }
+        const Real* F = gapped.data();
+        if (oddNext) rowMoments<L, Real, true, 1>(b, shape, row.index, len, rx, ry, rz, rr, r2, F, len);
+        else rowMoments<L, Real, false, 1>(b, shape, row.index, len, rx, ry, rz, rr, r2, F, len);
       }
       continue;
     }

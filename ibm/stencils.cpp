@@ -94,7 +94,7 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
   fastRows_ = 0;
 
   // Pass 1: kernel weights, kind of stencil, and marks on the touched cells
-  // (1: a kernel cell).
+  // (1: a kernel cell, 2: x padding of a narrow kernel's fast rows).
   std::vector<std::uint8_t>& touched = touchedBlocks_;
   touched.assign(mark_.size(), 0);
   auto marks = [&](int lb) {
@@ -123,14 +123,12 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
         bc[a][j] = int(c / n);
         lc[a][j] = int(c - long(bc[a][j]) * n) + 1;
       }
-    // Fast candidate: every x row of the box (P x P rows of P cells)
-    // contiguous inside one local block's interior (the rows may lie in
-    // different blocks: the compact row offsets do not care), kernel cells
-    // fluid. A narrow kernel's x padding lanes are no cells of the row: they
-    // read whatever compact entries follow (finite) with weight 0 and add
-    // +-0 to them, which changes no value (see forRows).
+    // Fast candidate: every x row of the box (P x P rows, each 4 cells wide,
+    // narrow kernels padded in x only) contiguous inside one local block's
+    // interior (the rows may lie in different blocks: the compact row
+    // offsets do not care), kernel cells fluid.
     bool fast = bc[0][0] >= 0;
-    for (int j = 1; j < P && fast; ++j)
+    for (int j = 1; j < 4 && fast; ++j)
       if (bc[0][j] != bc[0][0] || lc[0][j] != lc[0][0] + j) fast = false;
     for (int a = 1; a < 3 && fast; ++a)
       for (int j = 0; j < P; ++j)
@@ -175,7 +173,9 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
           fastBlock_[fastRows_ + k] = rowBlock[k];
           fastBase_[fastRows_ + k] = rowCell[k];
           std::uint8_t* r = marks(rowBlock[k]) + rowCell[k];
-          for (int jx = 0; jx < P; ++jx) r[jx] = 1;
+          for (int jx = 0; jx < 4; ++jx)
+            if (jx < P) r[jx] = 1;
+            else if (!r[jx]) r[jx] = 2;
         }
       fastRows_ += 16;
       continue;

@@ -7,8 +7,8 @@
 // that rewrites cell types in place calls invalidate()).
 //
 // Every stencil is a 4 x 4 x 4 box of cells (narrower kernels get zero
-// weights in the padding; a fast one has only its P x P kernel rows, and its
-// 4-wide strips reach past the P cells of a row with weight 0). A slot weight is phi_x * (phi_y * phi_z), and
+// weights in the padding; a fast one has only its P x P kernel rows, padded
+// to 4 cells in x). A slot weight is phi_x * (phi_y * phi_z), and
 // every weighted sum over a stencil runs in one canonical order: one partial
 // sum per x lane over (z, y), then (lane0 + lane1) + (lane2 + lane3). Three
 // kinds of marker share that order, so they agree bitwise:
@@ -139,9 +139,7 @@ class Stencils {
   const double* fieldPtr(Field f) const { return fields_.data() + std::size_t(f) * stride_; }
   // body(jy, jz) over a fast marker's rows, in the canonical (z, y) order;
   // skipping the zero-weight padding rows of a narrow kernel changes no sum
-  // (a lane sum starts at +0, so adding +-0 leaves it as it is; likewise a
-  // spread never makes a force entry -0, so adding +-0 to the entries past a
-  // narrow row, whatever cells they hold, changes none).
+  // (a lane sum starts at +0, so adding +-0 leaves it as it is).
   template <class Body>
   void forRows(Body&& body) const {
     switch (points_) {
