@@ -4,6 +4,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -110,19 +111,34 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
     weights(p);
     // Per axis and lane: block coordinate and local coordinate of the cell
     // (block -1 outside a non-periodic face).
+    // Lanes step from the first valid one, divisions only there and at a
+    // block face or wrap (per-lane divisions were most of this loop's time).
     std::array<std::array<int, 4>, 3> bc, lc;
-    for (int a = 0; a < 3; ++a)
-      for (int j = 0; j < 4; ++j) {
-        long c = i0[a] + j;
-        if (periodic[a]) c = ((c % N[a]) + N[a]) % N[a];
+    for (int a = 0; a < 3; ++a) {
+      long c = i0[a];
+      if (periodic[a]) {
+        if (c < 0 && c >= -N[a]) c += N[a];
+        else if (c >= N[a] && c < 2 * N[a]) c -= N[a];
+        else if (c < 0 || c >= N[a]) c = ((c % N[a]) + N[a]) % N[a];
+      }
+      int b = -1, l = 0;
+      for (int j = 0; j < 4; ++j, ++c) {
+        if (periodic[a] && c == N[a]) c = 0;
         if (c < 0 || c >= N[a]) {
           bc[a][j] = -1;
           lc[a][j] = 0;
           continue;
         }
-        bc[a][j] = int(c / n);
-        lc[a][j] = int(c - long(bc[a][j]) * n) + 1;
+        if (b < 0 || c == 0 || l == n) {
+          b = int(c / n);
+          l = int(c - long(b) * n) + 1;
+        } else {
+          ++l;
+        }
+        bc[a][j] = b;
+        lc[a][j] = l;
       }
+    }
     // Fast candidate: every x row of the box (P x P rows, each 4 cells wide,
     // narrow kernels padded in x only) contiguous inside one local block's
     // interior (the rows may lie in different blocks: the compact row
@@ -247,6 +263,16 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
     for (int z = 1; z <= n; ++z)
       for (int y = 1; y <= n; ++y) {
         const std::ptrdiff_t r0 = shape_.index(0, y, z);
+        // Most rows of a touched block hold no mark: test them 8 bytes at a
+        // time (r0 + 1 is 8-aligned; marks sit on interior cells only, so
+        // the bytes past x = n read are zero).
+        bool any = false;
+        for (int x = 1; x <= n && !any; x += 8) {
+          std::uint64_t w;
+          std::memcpy(&w, mk + r0 + x, 8);
+          any = w != 0;
+        }
+        if (!any) continue;
         int lo = -1, hi = -1;
         for (int x = 1; x <= n; ++x)
           if (mk[r0 + x]) {
@@ -276,8 +302,14 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
         next += hi - lo + 1;
       }
   }
+  // Row z (n + 2) + y of a cell index, (idx - kLead) / rowStride, by a
+  // multiplication: the quotient's fraction is a multiple of 1 / rowStride
+  // and the product errs by far less than half of that (idx < 2^31), so
+  // adding half of it and truncating is exact. (The integer division was a
+  // tenth of a rebuild.)
+  const double inv = 1.0 / shape_.rowStride, half = 0.5 * inv;
   auto compact = [&](int lb, std::ptrdiff_t idx) {
-    const std::ptrdiff_t r = (idx - lbm::BlockShape::kLead) / shape_.rowStride;  // z (n + 2) + y
+    const std::ptrdiff_t r = std::ptrdiff_t(double(idx - lbm::BlockShape::kLead) * inv + half);
     return rowBase_[lb][r] + int(idx);
   };
   for (std::size_t p = 0; p < np; ++p) {
@@ -292,10 +324,13 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
         if (gBlock_[g + k] >= 0) gIndex_[g + k] = compact(gBlock_[g + k], gCell_[g + k]);
     }
   }
-  // Room for a 4-wide load past the last span; values there stay finite.
+  // Room for a 4-wide load past the last span. Entries that are no kernel
+  // cell (padding, gaps, the room past the end) only ever meet zero weights,
+  // so they need only be finite: the fields keep whatever finite values the
+  // last layout left (no sweep over all of them), and ONE is 1 throughout.
   stride_ = (std::size_t(next) + 4 + 7) / 8 * 8;
-  fields_.assign(std::size_t(kFields) * stride_, 0.0);
-  for (const auto& c : cells_) fields_[std::size_t(ONE) * stride_ + c.compact] = 1;
+  fields_.resize(std::size_t(kFields) * stride_, 0.0);
+  std::fill_n(field(ONE), stride_, 1.0);
 
   lastPoints_ = points;
   lastTypes_ = types;

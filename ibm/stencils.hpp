@@ -53,7 +53,7 @@ inline void store(double* p, v4 v) { std::memcpy(p, &v, sizeof v); }
 
 // Scratch fields (compact, see field()): u* and rho of the touched cells,
 // the force spread so far, 1/(2 rho) and 1 on kernel cells.
-// FX, FY, FZ adjacent (cleared in one sweep); ONE is 1 on kernel cells (set by build).
+// FX, FY, FZ adjacent (cleared in one sweep); ONE is 1 (set by build).
 enum Field : int { UX, UY, UZ, FX, FY, FZ, RINV2, RHO, ONE, kFields };
 
 class Stencils {

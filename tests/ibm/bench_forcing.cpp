@@ -76,9 +76,12 @@ TEST(Bench, ForcingAgainstFluidStep) {
       for (const auto& f : markers.force) std::printf("%.17g %.17g %.17g\n", f[0], f[1], f[2]);
     return;
   }
-  // IBM_BENCH_PROFILE=N: only N fixed-marker IB steps (for perf record).
+  // IBM_BENCH_PROFILE=N: only N fixed-marker IB steps (for perf record);
+  // IBM_BENCH_SHIFT=s moves the markers by +-s in x before each.
   if (const char* prof = std::getenv("IBM_BENCH_PROFILE")) {
+    const double shift = std::getenv("IBM_BENCH_SHIFT") ? std::atof(std::getenv("IBM_BENCH_SHIFT")) : 0.0;
     for (int r = 0, n = std::atoi(prof); r < n; ++r) {
+      for (auto& x : markers.position) x[0] += (r % 2 ? -shift : shift);
       forcing.reapply(fluid, markers);
     }
     return;
