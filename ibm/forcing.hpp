@@ -9,7 +9,8 @@
 //
 // Usage per step: fluid.clearForces(); add body forces; forcing.apply(fluid,
 // markers); fluid.step(). With body forces constant in time, withdraw()
-// replaces the clearing and re-adding: forcing.withdraw(fluid); apply; step.
+// replaces the clearing and re-adding: forcing.withdraw(fluid); apply; step,
+// or, the same bitwise and cheaper, forcing.reapply(fluid, markers); step.
 // The forcing adds to whatever force is already there and counts its
 // half-shift in u*, so body forces and the IB combine exactly.
 //
