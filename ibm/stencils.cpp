@@ -4,6 +4,7 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <stdexcept>
@@ -12,7 +13,7 @@
 namespace velarium::ibm {
 
 Stencils::Stencils(const lbm::Domain& domain, Kernel kernel)
-    : domain_(domain), kernel_(kernel), shape_(domain.spec().blockSize), rank_(domain.rank()) {
+    : domain_(domain), kernel_(kernel), points_(kernel.points()), shape_(domain.spec().blockSize), rank_(domain.rank()) {
   localOf_.assign(domain.allBlocks().size(), -1);
   const auto& local = domain.localBlocks();
   for (std::size_t i = 0; i < local.size(); ++i) localOf_[local[i]] = int(i);
@@ -27,7 +28,8 @@ Stencils::Stencils(const lbm::Domain& domain, Kernel kernel)
                                   " cells is narrower than the 4-cell stencil");
 }
 
-bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std::vector<const std::uint8_t*>& types) {
+bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std::vector<const std::uint8_t*>& types,
+                     const std::function<void()>& beforeNewLayout) {
   int ranks = 1;
   MPI_Comm_size(domain_.comm(), &ranks);
   const int P = kernel_.points();
@@ -81,6 +83,7 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
     return true;
   }
 
+  if (beforeNewLayout) beforeNewLayout();
   markers_.assign(np, Marker{});
   hasLocal_.assign(np, 0);
   gWeight_.clear();
@@ -92,7 +95,7 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
   fastRows_ = 0;
 
   // Pass 1: kernel weights, kind of stencil, and marks on the touched cells
-  // (1: a kernel cell, 2: padding of a narrow kernel's fast box).
+  // (1: a kernel cell, 2: x padding of a narrow kernel's fast rows).
   std::vector<std::uint8_t>& touched = touchedBlocks_;
   touched.assign(mark_.size(), 0);
   auto marks = [&](int lb) {
@@ -108,36 +111,50 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
     weights(p);
     // Per axis and lane: block coordinate and local coordinate of the cell
     // (block -1 outside a non-periodic face).
+    // Lanes step from the first valid one, divisions only there and at a
+    // block face or wrap (per-lane divisions were most of this loop's time).
     std::array<std::array<int, 4>, 3> bc, lc;
-    for (int a = 0; a < 3; ++a)
-      for (int j = 0; j < 4; ++j) {
-        long c = i0[a] + j;
-        if (periodic[a]) c = ((c % N[a]) + N[a]) % N[a];
+    for (int a = 0; a < 3; ++a) {
+      long c = i0[a];
+      if (periodic[a]) {
+        if (c < 0 && c >= -N[a]) c += N[a];
+        else if (c >= N[a] && c < 2 * N[a]) c -= N[a];
+        else if (c < 0 || c >= N[a]) c = ((c % N[a]) + N[a]) % N[a];
+      }
+      int b = -1, l = 0;
+      for (int j = 0; j < 4; ++j, ++c) {
+        if (periodic[a] && c == N[a]) c = 0;
         if (c < 0 || c >= N[a]) {
           bc[a][j] = -1;
           lc[a][j] = 0;
           continue;
         }
-        bc[a][j] = int(c / n);
-        lc[a][j] = int(c - long(bc[a][j]) * n) + 1;
+        if (b < 0 || c == 0 || l == n) {
+          b = int(c / n);
+          l = int(c - long(b) * n) + 1;
+        } else {
+          ++l;
+        }
+        bc[a][j] = b;
+        lc[a][j] = l;
       }
-    // Fast candidate: every x row of the 4^3 box contiguous inside one local
-    // block's interior (the rows may lie in different blocks: the compact
-    // row offsets do not care), kernel cells fluid.
+    }
+    // Fast candidate: every x row of the box (P x P rows, each 4 cells wide,
+    // narrow kernels padded in x only) contiguous inside one local block's
+    // interior (the rows may lie in different blocks: the compact row
+    // offsets do not care), kernel cells fluid.
     bool fast = bc[0][0] >= 0;
     for (int j = 1; j < 4 && fast; ++j)
       if (bc[0][j] != bc[0][0] || lc[0][j] != lc[0][0] + j) fast = false;
-    // Narrow kernels (padded boxes) keep the whole box in one block: their
-    // padding rows across a block face broke 1 vs 2 ranks (linear2).
     for (int a = 1; a < 3 && fast; ++a)
-      for (int j = 0; j < 4; ++j)
-        if (bc[a][j] < 0 || (P < 4 && (bc[a][j] != bc[a][0] || lc[a][j] != lc[a][0] + j))) fast = false;
+      for (int j = 0; j < P; ++j)
+        if (bc[a][j] < 0) fast = false;
     std::array<int, 16> rowBlock;
     std::array<std::ptrdiff_t, 16> rowCell;
     std::array<int, 3> lastB{-1, -1, -1};
     int lastLb = -1;
-    for (int jz = 0; jz < 4 && fast; ++jz)
-      for (int jy = 0; jy < 4 && fast; ++jy) {
+    for (int jz = 0; jz < P && fast; ++jz)
+      for (int jy = 0; jy < P && fast; ++jy) {
         const std::array<int, 3> b{bc[0][0], bc[1][jy], bc[2][jz]};
         if (b != lastB) {
           const auto id = domain_.neighbor(b, {0, 0, 0});
@@ -152,12 +169,11 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
         const std::ptrdiff_t r = shape_.index(lc[0][0], lc[1][jy], lc[2][jz]);
         rowBlock[jy + 4 * jz] = lb;
         rowCell[jy + 4 * jz] = r;
-        if (jy < P && jz < P)
-          for (int jx = 0; jx < P; ++jx)
-            if (lbm::CellType(types[lb][r + jx]) != lbm::CellType::Fluid) {
-              fast = false;
-              break;
-            }
+        for (int jx = 0; jx < P; ++jx)
+          if (lbm::CellType(types[lb][r + jx]) != lbm::CellType::Fluid) {
+            fast = false;
+            break;
+          }
       }
     if (fast) {
       fastBlock_.resize(std::size_t(fastRows_) + 16);
@@ -168,11 +184,13 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
       for (int jz = 0; jz < 4; ++jz)
         for (int jy = 0; jy < 4; ++jy) {
           const int k = jy + 4 * jz;
+          fastBlock_[fastRows_ + k] = -1;  // no row (narrow kernel)
+          if (jy >= P || jz >= P) continue;
           fastBlock_[fastRows_ + k] = rowBlock[k];
           fastBase_[fastRows_ + k] = rowCell[k];
           std::uint8_t* r = marks(rowBlock[k]) + rowCell[k];
           for (int jx = 0; jx < 4; ++jx)
-            if (jx < P && jy < P && jz < P) r[jx] = 1;
+            if (jx < P) r[jx] = 1;
             else if (!r[jx]) r[jx] = 2;
         }
       fastRows_ += 16;
@@ -245,6 +263,16 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
     for (int z = 1; z <= n; ++z)
       for (int y = 1; y <= n; ++y) {
         const std::ptrdiff_t r0 = shape_.index(0, y, z);
+        // Most rows of a touched block hold no mark: test them 8 bytes at a
+        // time (r0 + 1 is 8-aligned; marks sit on interior cells only, so
+        // the bytes past x = n read are zero).
+        bool any = false;
+        for (int x = 1; x <= n && !any; x += 8) {
+          std::uint64_t w;
+          std::memcpy(&w, mk + r0 + x, 8);
+          any = w != 0;
+        }
+        if (!any) continue;
         int lo = -1, hi = -1;
         for (int x = 1; x <= n; ++x)
           if (mk[r0 + x]) {
@@ -274,25 +302,35 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
         next += hi - lo + 1;
       }
   }
+  // Row z (n + 2) + y of a cell index, (idx - kLead) / rowStride, by a
+  // multiplication: the quotient's fraction is a multiple of 1 / rowStride
+  // and the product errs by far less than half of that (idx < 2^31), so
+  // adding half of it and truncating is exact. (The integer division was a
+  // tenth of a rebuild.)
+  const double inv = 1.0 / shape_.rowStride, half = 0.5 * inv;
   auto compact = [&](int lb, std::ptrdiff_t idx) {
-    const std::ptrdiff_t r = (idx - lbm::BlockShape::kLead) / shape_.rowStride;  // z (n + 2) + y
+    const std::ptrdiff_t r = std::ptrdiff_t(double(idx - lbm::BlockShape::kLead) * inv + half);
     return rowBase_[lb][r] + int(idx);
   };
   for (std::size_t p = 0; p < np; ++p) {
     Marker& m = markers_[p];
     if (m.general < 0 && m.owner == rank_) {
       const int first = m.row[0];
-      for (int k = 0; k < 16; ++k) m.row[k] = compact(fastBlock_[first + k], fastBase_[first + k]);
+      for (int k = 0; k < 16; ++k)
+        m.row[k] = fastBlock_[first + k] < 0 ? 0 : compact(fastBlock_[first + k], fastBase_[first + k]);
     } else if (m.general >= 0) {
       const std::size_t g = std::size_t(m.general) * kSlots;
       for (int k = 0; k < kSlots; ++k)
         if (gBlock_[g + k] >= 0) gIndex_[g + k] = compact(gBlock_[g + k], gCell_[g + k]);
     }
   }
-  // Room for a 4-wide load past the last span; values there stay finite.
+  // Room for a 4-wide load past the last span. Entries that are no kernel
+  // cell (padding, gaps, the room past the end) only ever meet zero weights,
+  // so they need only be finite: the fields keep whatever finite values the
+  // last layout left (no sweep over all of them), and ONE is 1 throughout.
   stride_ = (std::size_t(next) + 4 + 7) / 8 * 8;
-  fields_.assign(std::size_t(kFields) * stride_, 0.0);
-  for (const auto& c : cells_) fields_[std::size_t(ONE) * stride_ + c.compact] = 1;
+  fields_.resize(std::size_t(kFields) * stride_, 0.0);
+  std::fill_n(field(ONE), stride_, 1.0);
 
   lastPoints_ = points;
   lastTypes_ = types;

@@ -213,14 +213,28 @@ TEST(Forcing, SmallMoveEqualsFreshBuild) {
 }
 
 // withdraw() restores the force arrays exactly, so with a constant body
-// force "withdraw, apply" equals "clear, add the body force, apply" bitwise.
+// force "withdraw, apply" equals "clear, add the body force, apply" bitwise,
+// and so does reapply() (the two fused) with markers at rest, moving within
+// their cells and entering new ones; so do the force arrays. Every kernel;
+// a second plate, normal to x, leaves gaps in the x rows it shares with the
+// tilted one.
 TEST(Forcing, WithdrawEqualsClearAndReAdd) {
   lbm::Domain domain(kSpec, MPI_COMM_WORLD);
-  auto history = [&](bool withdraw) {
+  enum Mode { Clear, Withdraw, Reapply };
+  ibm::Surface surface = tiltedPlate();
+  const int n0 = int(surface.nodes.size());
+  for (const auto& p : std::vector<std::array<double, 3>>{{13.6, 1.2, 3.4}, {13.6, 6.3, 3.4}, {13.6, 6.3, 7.9}, {13.6, 1.2, 7.9}}) {
+    surface.nodes.push_back(p);
+    surface.velocities.push_back({0, 0.003, 0});
+  }
+  surface.quads.push_back({n0, n0 + 1, n0 + 2, n0 + 3});
+  std::vector<std::vector<double>> cellForces;
+  ibm::KernelType kernel = ibm::KernelType::Peskin4;
+  auto history = [&](Mode mode) {
     lbm::Fluid<L, double> fluid(domain, {}, channel());
     initFlow(fluid);
-    ibm::Forcing<L, double> forcing(domain, {ibm::KernelType::Peskin4, 3});
-    ibm::Markers markers(tiltedPlate(), 0.7);
+    ibm::Forcing<L, double> forcing(domain, {kernel, 3});
+    ibm::Markers markers(surface, 0.7);
     const double g = 1e-5;
     auto addBody = [&] {
       for (std::size_t lb = 0; lb < fluid.blocks().size(); ++lb) {
@@ -231,20 +245,41 @@ TEST(Forcing, WithdrawEqualsClearAndReAdd) {
     fluid.clearForces();
     addBody();
     std::vector<std::array<double, 3>> out;
-    for (int t = 0; t < 4; ++t) {
-      if (withdraw) {
-        forcing.withdraw(fluid);
-      } else {
+    for (int t = 0; t < 8; ++t) {
+      // Steps 0-2 at rest, 3-4 within the cells, 5 into new cells, then at rest.
+      if (t == 3 || t == 4)
+        for (auto& x : markers.position) x[1] += 1e-6;
+      if (t == 5)
+        for (auto& x : markers.position) x[1] += 0.6;
+      if (mode == Clear) {
         fluid.clearForces();
         addBody();
       }
-      forcing.apply(fluid, markers);
+      if (mode == Reapply) {
+        forcing.reapply(fluid, markers);
+      } else {
+        if (mode == Withdraw) forcing.withdraw(fluid);
+        forcing.apply(fluid, markers);
+      }
       fluid.step();
       out.insert(out.end(), markers.force.begin(), markers.force.end());
     }
+    std::vector<double> F;
+    for (std::size_t lb = 0; lb < fluid.blocks().size(); ++lb)
+      F.insert(F.end(), fluid.force(int(lb)), fluid.force(int(lb)) + 3 * fluid.shape().cells);
+    cellForces.push_back(F);
     return out;
   };
-  const auto a = history(true), b = history(false);
-  ASSERT_EQ(a.size(), b.size());
-  EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])));
+  for (auto k : {ibm::KernelType::Peskin4, ibm::KernelType::Roma3, ibm::KernelType::Linear2, ibm::KernelType::Cosine4}) {
+    SCOPED_TRACE(ibm::toString(k));
+    kernel = k;
+    cellForces.clear();
+    const auto a = history(Withdraw), b = history(Clear), c = history(Reapply);
+    ASSERT_EQ(a.size(), b.size());
+    ASSERT_EQ(a.size(), c.size());
+    EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])));
+    EXPECT_EQ(0, std::memcmp(a.data(), c.data(), a.size() * sizeof(a[0])));
+    EXPECT_EQ(0, std::memcmp(cellForces[0].data(), cellForces[1].data(), cellForces[0].size() * sizeof(double)));
+    EXPECT_EQ(0, std::memcmp(cellForces[0].data(), cellForces[2].data(), cellForces[0].size() * sizeof(double)));
+  }
 }
