@@ -67,6 +67,7 @@ template <class L, class Real>
 void ImmersedFluid<L, Real>::restore() {
   const double t0 = seconds();
   snapshot_.restore(fluid_);
+  forcing_.forgetForce();  // the force arrays are the window start's now
   snapshotSeconds_ += seconds() - t0;
 }
 
@@ -89,8 +90,15 @@ Eigen::VectorXd ImmersedFluid<L, Real>::advance(const Eigen::VectorXd& d0, const
         surface_.nodes[i][d] = (reference_[3 * i + d] + u - origin_[d]) / units_.dx();
       }
     markers_.update(surface_);
-    hooks_.resetForces();
-    report_ = forcing_.apply(fluid_, markers_);
+    // The body force is constant, so while the force arrays hold the last
+    // step's forcing, withdrawing it equals clearing and re-adding the body
+    // force (bitwise), at a fraction of the cost (ibm/forcing.hpp).
+    if (forcing_.holdsForce()) {
+      report_ = forcing_.reapply(fluid_, markers_);
+    } else {
+      hooks_.resetForces();
+      report_ = forcing_.apply(fluid_, markers_);
+    }
     for (int m = 0; m < M; ++m)
       for (int d = 0; d < 3; ++d) load[m][d] -= markers_.force[m][d] * markers_.area[m];
     if (probe_) {

@@ -72,6 +72,12 @@ class Forcing {
   // from the copy, and the write-back stores copy + IB force (one pass over
   // the blocks' force entries instead of three).
   ForcingReport reapply(lbm::Fluid<L, Real>& fluid, Markers& markers);
+  // Whether the fluid's force arrays still hold what the last apply() left
+  // (so reapply() may withdraw it); forgetForce() after they were replaced
+  // from elsewhere (a rollback, a checkpoint): the next reapply() is then an
+  // apply() on whatever the caller put there.
+  bool holdsForce() const { return withdrawable_; }
+  void forgetForce() { withdrawable_ = false; }
   // The stencils are kept while the markers stay put; call this after
   // rewriting cell types in place (moving obstacles), before the next apply.
   void cellTypesChanged() { stencils_.invalidate(); }
