@@ -15,7 +15,7 @@ namespace {
 using L = lbm::D3Q19;
 
 lbm::Geometry allFluid() {
-  return {[](const std::array<long, 3>&) { return lbm::CellType::Fluid; }, {}};
+  return {[](const std::array<long, 3>&) { return lbm::CellType::Fluid; }, {}, false, {}};
 }
 
 // A plate of 8 x 8 cells tilted by 0.4 rad about z, moved rigidly.

@@ -19,7 +19,7 @@ std::vector<io::CheckResult> partialPlate(const io::ValidationOptions& options) 
   lbm::Domain domain(spec, options.comm);
   lbm::CollisionParams collision{};
   collision.tau = 1.0;
-  lbm::Fluid<L, double> fluid(domain, collision, {[](const std::array<long, 3>&) { return lbm::CellType::Fluid; }, {}});
+  lbm::Fluid<L, double> fluid(domain, collision, {[](const std::array<long, 3>&) { return lbm::CellType::Fluid; }, {}, false, {}});
   fluid.initialize([](const std::array<long, 3>&, double& rho, std::array<double, 3>& u) {
     rho = 1;
     u = {0, 0, 0};

@@ -21,7 +21,7 @@ std::vector<io::CheckResult> plateLeakage(const io::ValidationOptions& options) 
   const lbm::DomainSpec spec{{blocksY, blocksY, 1}, n, {true, false, true}};
   lbm::Domain domain(spec, options.comm);
   const lbm::CollisionParams collision{};  // TRT, tau 0.8
-  lbm::Fluid<L, double> fluid(domain, collision, {[](const std::array<long, 3>&) { return lbm::CellType::Fluid; }, {}});
+  lbm::Fluid<L, double> fluid(domain, collision, {[](const std::array<long, 3>&) { return lbm::CellType::Fluid; }, {}, false, {}});
   fluid.initialize([](const std::array<long, 3>&, double& rho, std::array<double, 3>& u) {
     rho = 1;
     u = {0, 0, 0};

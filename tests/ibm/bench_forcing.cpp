@@ -32,7 +32,7 @@ double seconds() {
 
 TEST(Bench, ForcingAgainstFluidStep) {
   lbm::Domain domain({{3, 3, 3}, 32, {true, true, true}}, MPI_COMM_WORLD);
-  lbm::Fluid<L, double> fluid(domain, {}, {[](const std::array<long, 3>&) { return lbm::CellType::Fluid; }, {}});
+  lbm::Fluid<L, double> fluid(domain, {}, {[](const std::array<long, 3>&) { return lbm::CellType::Fluid; }, {}, false, {}});
   fluid.initialize([](const std::array<long, 3>& c, double& rho, std::array<double, 3>& u) {
     rho = 1;
     u = {0.02, 0.001 * (c[1] % 7), 0};

@@ -21,7 +21,7 @@ namespace {
 const lbm::DomainSpec kSpec{{2, 2, 2}, 8, {true, false, true}};
 
 lbm::Geometry channel() {
-  return {[](const std::array<long, 3>&) { return lbm::CellType::Fluid; }, {}};
+  return {[](const std::array<long, 3>&) { return lbm::CellType::Fluid; }, {}, false, {}};
 }
 
 // A plate tilted in x-y and x-z, reaching from near the wall y = 0 across

@@ -19,7 +19,7 @@ struct SpongeRun {
 
 SpongeRun run(int uniformAxis) {
   Domain domain({{2, 1, 1}, 8, {true, true, true}}, MPI_COMM_SELF);
-  Fluid<D3Q19, double> fluid(domain, {}, {[](const std::array<long, 3>&) { return CellType::Fluid; }, {}});
+  Fluid<D3Q19, double> fluid(domain, {}, {[](const std::array<long, 3>&) { return CellType::Fluid; }, {}, false, {}});
   fluid.initialize([](const std::array<long, 3>& c, double& rho, std::array<double, 3>& u) {
     rho = 1 + 1e-3 * std::sin(0.7 * c[0] + 0.3 * c[1]);
     u = {0.04 + 0.01 * std::cos(0.5 * c[2]), 0.005 * std::sin(0.4 * c[0]), 0};
