@@ -66,8 +66,11 @@ namespace {
 
 // The plane's links from `first` on, one per link in cell order, become runs:
 // links of the same direction and rule whose cells are consecutive along x.
-// Within a plane the passes may take the links in any order (each link's
-// slots belong to it alone); pressure links keep their cell order.
+// Within a plane the order of links barely matters: each link fills its own
+// ghost slot, and redirects into its cell's own slots, where only at slip
+// edges and corners can two links of one cell target the same slot (a
+// mirror partner). The stable sort by direction keeps such pairs in their
+// old order; pressure links keep their cell order, after the others.
 inline void mergeEdgeLinkRuns(std::vector<EdgeLink>& links, std::size_t first) {
   auto key = [](const EdgeLink& l) {
     const bool pressure = CellType(l.type) == CellType::Pressure;
