@@ -1,11 +1,11 @@
 #pragma once
-// Sets up the per-cell Smagorinsky factor of the Mason-Thomson wall damping
-// (wall_damping_law.hpp) for a case: the distance of every fluid cell centre
+// Sets up the per-cell Smagorinsky factor of the wall damping (Mason-Thomson
+// or Van Driest, wall_damping_law.hpp) for a case: the distance of every fluid cell centre
 // to the nearest wall face of the domain (FaceType::Wall, the halfway plane;
 // with the log-law wall function its roughness length is added) and to the
 // obstacles (their signed distance; a mesh's level set is a narrow band of
-// 3 cells, so beyond it a mesh damps nothing, where the factor is above
-// 0.987 anyway). Blocks whose every cell would be within 1e-3 of undamped
+// 3 cells, so beyond it a mesh damps nothing: Mason-Thomson's factor is
+// above 0.987 there anyway, Van Driest's only when 3 cells are y+ > 60). Blocks whose every cell would be within 1e-3 of undamped
 // keep no field and take the undamped kernel path. Once, at set-up: the
 // geometry does not move.
 #include "lbm/fluid.hpp"
@@ -48,16 +48,22 @@ inline double dampingWallDistance(const FluidCase& c, const ObstacleSet& obstacl
 
 template <class L, class Real>
 void applyWallDamping(Fluid<L, Real>& fluid, const FluidCase& c, const ObstacleSet& obstacles) {
-  if (!c.lesWallDamping.enabled || !c.collision.les) return;
+  const LesWallDamping& w = c.lesWallDamping;
+  if (!w.enabled() || !c.collision.les) return;
   const double ls = c.collision.smagorinsky;  // C_s dx in cells
+  // y+ per cell of distance: dx u_tau / nu.
+  const double wallUnitsPerCell = c.unitsInput.dx * w.frictionVelocity / c.unitsInput.viscosity;
+  auto scaleAt = [&](double d) {
+    return w.law == LesWallDamping::Law::VanDriest ? vanDriestScale(d * wallUnitsPerCell, w.aPlus)
+                                                   : masonThomsonScale(ls, kKarman * d, w.exponent);
+  };
   const auto& s = fluid.shape();
   std::vector<std::pair<std::ptrdiff_t, Real>> cells;
   for (std::size_t lb = 0; lb < fluid.blocks().size(); ++lb) {
     cells.clear();
     bool damped = false;
     forEachFluidCell(fluid.blocks()[lb], s, [&](std::ptrdiff_t idx, const std::array<long, 3>& g) {
-      const double scale = masonThomsonScale(ls, kKarman * dampingWallDistance(c, obstacles, g),
-                                             c.lesWallDamping.exponent);
+      const double scale = scaleAt(dampingWallDistance(c, obstacles, g));
       damped |= scale < 1 - 1e-3;
       cells.emplace_back(idx, Real(scale));
     });

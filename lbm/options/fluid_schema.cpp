@@ -35,15 +35,23 @@ void declareFluidSchema(io::Schema& schema) {
       .greaterThan(0);
   f.boolean("les", "Smagorinsky eddy viscosity from the local non-equilibrium stress").defaultValue(false);
   f.real("smagorinsky", "-", "Smagorinsky constant C_s").defaultValue(0.14).atLeast(0).atMost(0.5);
-  f.choice("les_wall_damping", {"none", "mason_thomson"},
+  f.choice("les_wall_damping", {"none", "mason_thomson", "van_driest"},
            "les: none keeps the Smagorinsky length C_s dx everywhere; mason_thomson blends it with the mixing length "
-           "of the log law, 1/l^n = 1/(C_s dx)^n + 1/(0.41 (d + z0))^n (Mason & Thomson 1992), d the distance to the "
-           "nearest wall face or obstacle, z0 the roughness_length of a log_law wall-function face (else 0)")
+           "of the log law, 1/l^n = 1/(C_s dx)^n + 1/(0.41 (d + z0))^n (Mason & Thomson 1992; coarse LES over rough "
+           "ground); van_driest multiplies it by 1 - exp(-y+/A+), y+ = d u_tau/nu (Van Driest 1956; wall-resolved LES, "
+           "first cell at y+ of a few: at y+ > 200 it damps nothing). d the distance to the nearest wall face or "
+           "obstacle plus the roughness_length z0 of a log_law wall-function face (else 0); a mesh obstacle counts "
+           "within 3 cells of its surface")
       .defaultValue("none");
   f.real("les_damping_exponent", "-", "n of the mason_thomson blend (larger: sharper switch between the two lengths)")
       .defaultValue(2.0)
       .atLeast(1)
       .atMost(8);
+  f.real("les_friction_velocity", "m/s",
+         "u_tau of van_driest's wall units (needed by it, used by nothing else); over a log-law inflow u* = 0.41 "
+         "u_ref / ln(z_ref/z0)")
+      .greaterThan(0);
+  f.real("les_van_driest_constant", "-", "A+ of van_driest's damping").defaultValue(26.0).greaterThan(0);
   f.integer("block_size", "cells", "edge of the cubic blocks the domain is cut into").defaultValue(16).atLeast(4).atMost(256);
   f.vector3("initial_velocity", "m/s", "uniform initial velocity").defaultValue(std::array<double, 3>{0, 0, 0});
   f.vector3("body_force", "N/m^3", "uniform body force per unit volume (e.g. a pressure gradient)")
@@ -113,10 +121,22 @@ FluidCase readFluidCase(const io::Config& root) {
   c.collision.magic = f.real("trt_magic");
   c.collision.les = f.boolean("les");
   c.collision.smagorinsky = f.real("smagorinsky");
-  c.lesWallDamping.enabled = f.string("les_wall_damping") == "mason_thomson";
+  const std::string& damping = f.string("les_wall_damping");
+  using Law = LesWallDamping::Law;
+  c.lesWallDamping.law = damping == "mason_thomson" ? Law::MasonThomson : damping == "van_driest" ? Law::VanDriest : Law::None;
   c.lesWallDamping.exponent = f.real("les_damping_exponent");
-  if (c.lesWallDamping.enabled && !c.collision.les)
+  c.lesWallDamping.aPlus = f.real("les_van_driest_constant");
+  if (c.lesWallDamping.enabled() && !c.collision.les)
     f.fail("les_wall_damping", "damps the Smagorinsky eddy viscosity: set les: true, or les_wall_damping: none");
+  if (c.lesWallDamping.law == Law::VanDriest) {
+    if (!f.has("les_friction_velocity"))
+      f.fail("les_wall_damping",
+             "van_driest needs les_friction_velocity (m/s, u_tau of its wall units y+ = d u_tau/nu); over a log-law "
+             "inflow u* = 0.41 u_ref / ln(z_ref/z0)");
+    c.lesWallDamping.frictionVelocity = f.real("les_friction_velocity");
+  } else if (f.has("les_friction_velocity")) {
+    f.fail("les_friction_velocity", "is used only by les_wall_damping: van_driest; remove it or set that damping");
+  }
   c.blockSize = int(f.integer("block_size"));
   c.initialVelocity = f.vector3("initial_velocity");
   c.bodyForce = f.vector3("body_force");

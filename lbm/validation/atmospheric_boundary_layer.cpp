@@ -44,7 +44,7 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
   c.collision.les = true;
   // A study, not a check: VELARIUM_ABL_WALL_DAMPING=1 runs both grounds with
   // the Mason-Thomson damped Smagorinsky length (les/wall_damping_law.hpp).
-  c.lesWallDamping.enabled = std::getenv("VELARIUM_ABL_WALL_DAMPING") != nullptr;
+  if (std::getenv("VELARIUM_ABL_WALL_DAMPING")) c.lesWallDamping.law = LesWallDamping::Law::MasonThomson;
   c.blockSize = block;
   c.cells = {Lx, Ly, H};
   c.min = {0, 0, 0};

@@ -1,8 +1,9 @@
-// Mason-Thomson wall damping of the Smagorinsky model (lbm/les/): for a
-// known uniform shear stress, the eddy viscosity the kernel realises in one
-// collision, nu_t = (tau_eff - tau)/3, must follow nu_t = l(d)^2 |S| with
-// 1/l^2 = 1/(C_s dx)^2 + 1/(kappa d)^2 near the ground and near an obstacle,
-// and be the plain Smagorinsky (C_s dx)^2 |S| far from both.
+// Wall damping of the Smagorinsky model (lbm/les/): for a known uniform
+// shear stress, the eddy viscosity the kernel realises in one collision,
+// nu_t = (tau_eff - tau)/3, must follow nu_t = l(d)^2 |S| with the
+// Mason-Thomson 1/l^2 = 1/(C_s dx)^2 + 1/(kappa d)^2, or Van Driest's
+// l = C_s dx (1 - exp(-d u_tau/(nu A+))), near the ground and near an
+// obstacle, and be the plain Smagorinsky (C_s dx)^2 |S| far from both.
 //
 // An even AA step is a collision alone (each cell reads and writes its own
 // populations, post-collision f_i lands in slot opp(i)), so a field of pure
@@ -22,13 +23,16 @@
 namespace velarium::lbm {
 namespace {
 
-FluidCase shearBox(bool damped) {
+using Law = LesWallDamping::Law;
+
+FluidCase shearBox(Law law, double frictionVelocity = 0) {
   FluidCase c;
   c.collision.model = CollisionModel::BGK;
   c.collision.les = true;
   c.collision.smagorinsky = 0.14;
-  c.lesWallDamping.enabled = damped;
+  c.lesWallDamping.law = law;
   c.lesWallDamping.exponent = 2;
+  c.lesWallDamping.frictionVelocity = frictionVelocity;
   c.blockSize = 16;
   c.cells = {16, 16, 96};
   c.min = {0, 0, 0};
@@ -89,7 +93,7 @@ double mixingLength(double d) {  // the law, written out: 1/l^2 = 1/(C_s dx)^2 +
 
 TEST(LesWallDamping, EddyViscosityFollowsTheMixingLengthBlend) {
   const double P = 0.01;
-  const FluidCase c = shearBox(true);
+  const FluidCase c = shearBox(Law::MasonThomson);
   const double tau0 = c.collision.tau;
   const auto tau = effectiveTau(c, P);
   auto at = [&](long x, long y, long z) { return tau[std::size_t((z * 16 + y) * 16 + x)]; };
@@ -109,8 +113,34 @@ TEST(LesWallDamping, EddyViscosityFollowsTheMixingLengthBlend) {
   // Far from both (block without a damping field): plain Smagorinsky.
   EXPECT_NEAR(ratio(at(1, 1, 85), 0.14), 1.0, 1e-12);
   // Off: plain Smagorinsky beside the ground too.
-  const auto plain = effectiveTau(shearBox(false), P);
+  const auto plain = effectiveTau(shearBox(Law::None), P);
   EXPECT_NEAR(ratio(plain[std::size_t((0 * 16 + 2) * 16 + 3)], 0.14), 1.0, 1e-12);
+}
+
+TEST(LesWallDamping, EddyViscosityFollowsVanDriest) {
+  const double P = 0.01;
+  // u_tau such that one cell is 4 wall units (nu = 1/30 lattice, dx = 1):
+  // the first cell at y+ = 2, damped to (1 - exp(-2/26))^2 = 0.0055.
+  const double nu = 0.1 / 3, yPlusPerCell = 4;
+  const FluidCase c = shearBox(Law::VanDriest, yPlusPerCell * nu);
+  const double tau0 = c.collision.tau;
+  const auto tau = effectiveTau(c, P);
+  auto at = [&](long x, long y, long z) { return tau[std::size_t((z * 16 + y) * 16 + x)]; };
+  auto ratio = [&](double t, double l) { return ((t - tau0) / 3) / (l * l * 3 * P / t); };
+  auto length = [&](double d) { return 0.14 * (1 - std::exp(-d * yPlusPerCell / 26)); };  // the law, written out
+  for (long z : {0L, 1L, 3L, 8L, 15L}) EXPECT_NEAR(ratio(at(3, 2, z), length(z + 0.5)), 1.0, 1e-9) << "ground, z = " << z;
+  EXPECT_NEAR(ratio(at(13, 8, 44), length(1.5)), 1.0, 1e-9);  // beside the box
+  EXPECT_NEAR(ratio(at(8, 8, 49), length(1.5)), 1.0, 1e-9);   // above it
+  // 37.7 cells from the box's top edge (y+ = 151), 85.5 from the ground: (1 - e^-5.8)^2, 0.6 % below plain.
+  EXPECT_NEAR(ratio(at(1, 1, 85), length(std::hypot(2.5, 2.5, 37.5))), 1.0, 1e-9);
+  // The first cell's eddy viscosity is nearly gone, far less than Mason-Thomson's 0.68.
+  EXPECT_LT(at(3, 2, 0) - tau0, 0.01 * (at(1, 1, 85) - tau0));
+}
+
+TEST(LesWallDamping, VanDriestScaleGoesToTheLimits) {
+  EXPECT_NEAR(vanDriestScale(1e4, 26), 1.0, 1e-15);
+  EXPECT_NEAR(vanDriestScale(1e-6, 26), std::pow(1e-6 / 26, 2), 1e-22);  // (y+/A+)^2 at the wall
+  EXPECT_NEAR(vanDriestScale(26, 26), std::pow(1 - std::exp(-1.0), 2), 1e-15);
 }
 
 TEST(LesWallDamping, ScaleGoesToTheLimits) {

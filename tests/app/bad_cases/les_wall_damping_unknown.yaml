@@ -1,5 +1,5 @@
-# expect: fluid.les_wall_damping
-# An unknown wall-damping model (the choices are none and mason_thomson).
+# expect: unknown choice; valid: none, mason_thomson, van_driest
+# An unknown wall-damping model (WALE is not offered; the choices are none, mason_thomson and van_driest).
 case:
   name: channel
   description: force-driven plane Poiseuille flow; centre velocity against G H^2/(8 rho nu) = 0.05 m/s
@@ -16,7 +16,7 @@ fluid:
   block_size: 8
   body_force: [0.004, 0, 0]
   les: true
-  les_wall_damping: van_driest
+  les_wall_damping: wale
 domain:
   min: [0, 0, 0]
   max: [0.5, 1, 0.5]
