@@ -43,8 +43,7 @@ domain:
     type: velocity
     velocity: [0, 30, 0]
     profile: logarithmic
-    roughness_length: 0.05
-    minimum_height: 2
+    terrain_category: II   # EN 1991-1-4: z0 = 0.05 m, z_min = 2 m
     reference_height: 10
     time_factor: {times: [0, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12], factors: [0, 0.67, 0.5, 0.83, 1.0, 0.6, 0.33, 0.7, 0.95, 0.55, 0.8, 0.67]}
   y_max: {type: pressure, sponge_thickness: 6}

@@ -26,8 +26,7 @@ domain:
     type: velocity
     velocity: [20, 0, 0]
     profile: logarithmic
-    roughness_length: 0.05
-    minimum_height: 2
+    terrain_category: II   # EN 1991-1-4: z0 = 0.05 m, z_min = 2 m
     reference_height: 10
     turbulence: {intensity: [0.15, 0.11, 0.08], length_scale: [16, 8, 6], seed: 1}
     time_factor: {times: [0, 5], factors: [0.2, 1.0]}

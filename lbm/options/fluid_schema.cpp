@@ -1,16 +1,39 @@
 #include "lbm/options/fluid_schema.hpp"
 
+#include "lbm/inflow/terrain_category.hpp"
 #include "lbm/options/obstacle_schema.hpp"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
+#include <vector>
 
 namespace velarium::lbm {
 
 namespace {
 const char* kFaces[6] = {"x_min", "x_max", "y_min", "y_max", "z_min", "z_max"};
+
+std::string shortNumber(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%g", v);
+  return buf;
 }
+
+std::vector<std::string> terrainCategoryChoices() {
+  std::vector<std::string> names{"none"};
+  for (const auto& t : kTerrainCategories) names.emplace_back(t.name);
+  return names;
+}
+
+std::string terrainCategoryHelp() {
+  std::string help = "EN 1991-1-4 terrain category (Table 4.1), setting roughness_length and minimum_height: ";
+  for (const auto& t : kTerrainCategories)
+    help += std::string(t.name) + " " + std::string(t.description) + " (z0 " + shortNumber(t.roughnessLength) +
+            " m, z_min " + shortNumber(t.minimumHeight) + " m); ";
+  return help + "none: give them as keys";
+}
+}  // namespace
 
 void declareFluidSchema(io::Schema& schema) {
   auto& f = schema.section("fluid", "Lattice-Boltzmann fluid: physical properties and numerics");
@@ -72,10 +95,15 @@ void declareFluidSchema(io::Schema& schema) {
              "inlet profile: uniform; parabolic across the face's wall-bounded directions; logarithmic or power_law "
              "wind over the height (velocity is then the value at reference_height)")
         .defaultValue("uniform");
-    b.real("roughness_length", "m", "z0 of the logarithmic profile (EN 1991-1-4 terrain II: 0.05)")
-        .defaultValue(0.05)
+    b.choice("terrain_category", terrainCategoryChoices(), terrainCategoryHelp()).defaultValue("none");
+    b.real("roughness_length", "m",
+           "z0 of the logarithmic profile and of the log_law wall function (EN 1991-1-4 terrain II: 0.05); needed by "
+           "them unless terrain_category gives it")
         .greaterThan(0);
-    b.real("minimum_height", "m", "z_min: below it the wind profile is constant (EN terrain II: 2)").defaultValue(0.0).atLeast(0);
+    b.real("minimum_height", "m",
+           "z_min: below it the wind profile is constant (EN terrain II: 2); 0 when absent, unless terrain_category "
+           "gives it")
+        .atLeast(0);
     b.real("reference_height", "m", "height at which `velocity` is reached by a wind profile").defaultValue(10.0).greaterThan(0);
     b.real("power_exponent", "-", "alpha of the power-law profile").defaultValue(0.16).greaterThan(0).atMost(1);
     b.choice("vertical_axis", {"x", "y", "z"}, "axis along which a wind profile's height is measured (from domain.min)")
@@ -185,14 +213,33 @@ FluidCase readFluidCase(const io::Config& root) {
     const std::string& profile = b.string("profile");
     fb.profile = profile == "parabolic" ? Profile::Parabolic : profile == "uniform" ? Profile::Uniform : Profile::Wind;
     fb.wind.kind = profile == "power_law" ? WindProfileKind::PowerLaw : WindProfileKind::Logarithmic;
-    fb.wind.roughnessLength = b.real("roughness_length");
-    fb.wind.minimumHeight = b.real("minimum_height");
+    // z0 and z_min: from the terrain category, or given, not both.
+    const char* roughnessKey = "roughness_length";
+    if (const auto category = terrainCategory(b.string("terrain_category"))) {
+      for (const char* key : {"roughness_length", "minimum_height"})
+        if (b.has(key))
+          b.fail(key, "is set by terrain_category " + std::string(category->name) + " (z0 = " +
+                          shortNumber(category->roughnessLength) + " m, z_min = " +
+                          shortNumber(category->minimumHeight) + " m): remove one of the two");
+      fb.wind.roughnessLength = category->roughnessLength;
+      fb.wind.minimumHeight = category->minimumHeight;
+      roughnessKey = "terrain_category";
+    } else {
+      fb.wind.roughnessLength = b.has("roughness_length") ? b.real("roughness_length") : 0;
+      fb.wind.minimumHeight = b.has("minimum_height") ? b.real("minimum_height") : 0;
+    }
     fb.wind.referenceHeight = b.real("reference_height");
     fb.wind.exponent = b.real("power_exponent");
     fb.verticalAxis = b.string("vertical_axis")[0] - 'x';
-    if (fb.profile == Profile::Wind && fb.wind.kind == WindProfileKind::Logarithmic &&
-        fb.wind.referenceHeight <= fb.wind.roughnessLength)
-      b.fail("reference_height", "must exceed roughness_length, or the logarithmic profile has no positive velocity");
+    const bool logProfile = fb.profile == Profile::Wind && fb.wind.kind == WindProfileKind::Logarithmic;
+    const bool wallFunction = b.string("wall_function") == "log_law";
+    const char* needsRoughness =
+        "needs the roughness length z0: set roughness_length (m) or terrain_category (0, I, II, III or IV of "
+        "EN 1991-1-4)";
+    if (logProfile && !(fb.wind.roughnessLength > 0)) b.fail("profile", needsRoughness);
+    if (logProfile && fb.wind.referenceHeight <= fb.wind.roughnessLength)
+      b.fail("reference_height", std::string("must exceed the roughness length (") + roughnessKey +
+                                     "), or the logarithmic profile has no positive velocity");
     if (fb.profile == Profile::Wind && fb.verticalAxis == i / 2)
       b.fail("vertical_axis", "is normal to this face: a wind profile varies across the face, choose another axis");
     double maxFactor = 1;
@@ -226,13 +273,16 @@ FluidCase readFluidCase(const io::Config& root) {
         b.fail("velocity", "is zero: synthetic turbulence needs a mean inflow speed to carry it in");
       for (double v : fb.turbulence.intensity) maxFactor = std::max(maxFactor, 1.0 + 3 * v);  // 3 sigma peaks
     }
-    fb.wallFunction = b.string("wall_function") == "log_law";
+    fb.wallFunction = wallFunction;
     if (fb.wallFunction) {
       if (fb.type != FaceType::Wall) b.fail("wall_function", "is for wall faces: set type: wall or wall_function: none");
+      if (!(fb.wind.roughnessLength > 0)) b.fail("wall_function", needsRoughness);
       if (!(fb.wind.roughnessLength < 0.5 * dx))
-        b.fail("roughness_length",
-               "must be below half a cell (dx/2 = " + std::to_string(0.5 * dx) +
-                   " m, the first cell centre) for the log-law wall function: lower roughness_length or coarsen fluid.dx");
+        b.fail(roughnessKey,
+               "gives z0 = " + shortNumber(fb.wind.roughnessLength) + " m, not below half a cell (dx/2 = " +
+                   std::to_string(0.5 * dx) +
+                   " m, the first cell centre) for the log-law wall function: lower the roughness length or coarsen "
+                   "fluid.dx");
     }
     fb.spongeThickness = b.real("sponge_thickness");
     fb.spongeStrength = b.real("sponge_strength");

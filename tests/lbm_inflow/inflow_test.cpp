@@ -1,12 +1,18 @@
 // Wind profiles and time tables against their closed forms, and the inlet
 // values the fluid actually receives from a case.
+#include "io/case/load_case.hpp"
+#include "io/input_error.hpp"
+#include "lbm/inflow/terrain_category.hpp"
 #include "lbm/inflow/time_table.hpp"
 #include "lbm/inflow/wind_profile.hpp"
+#include "lbm/options/fluid_schema.hpp"
 #include "lbm/solver/case_geometry.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 using namespace velarium::lbm;
 
@@ -124,3 +130,52 @@ TEST(CaseGeometry, PreparedBoundaryGivesExactlyTheBoundaryValues) {
   }
   EXPECT_GT(velocityCells, 0);  // the comparison saw inlet values, not only zeros
 }
+
+namespace velarium::lbm {
+namespace {
+
+// The x_min inlet of a case whose log profile takes z0 and z_min from `wind`.
+FaceBoundary inletOf(const std::string& wind) {
+  io::Schema schema;
+  declareFluidSchema(schema);
+  const std::string yaml =
+      "fluid: {dx: 1, viscosity: 1, reference_velocity: 40, mach: 0.1}\n"
+      "domain:\n"
+      "  min: [0, 0, 0]\n"
+      "  max: [32, 16, 32]\n"
+      "  x_min: {type: velocity, velocity: [20, 0, 0], profile: logarithmic, reference_height: 10, " + wind + "}\n"
+      "  x_max: {type: pressure}\n"
+      "  y_min: {type: periodic}\n"
+      "  y_max: {type: periodic}\n"
+      "  z_max: {type: slip}\n";
+  return readFluidCase(io::loadCaseText(yaml, "terrain.yaml", schema)).faces[0];
+}
+
+}  // namespace
+
+// A terrain category is the same profile as its z0 and z_min given by hand
+// (EN 1991-1-4 Table 4.1), and a category with its own z0 is refused.
+TEST(TerrainCategory, GivesTheProfileOfItsRoughnessAndMinimumHeight) {
+  for (const auto& t : kTerrainCategories) {
+    const FaceBoundary byName = inletOf("terrain_category: " + std::string(t.name));
+    char keys[96];
+    std::snprintf(keys, sizeof keys, "roughness_length: %.17g, minimum_height: %.17g", t.roughnessLength, t.minimumHeight);
+    const FaceBoundary byValue = inletOf(keys);
+    for (double z : {0.5, 1.5, 4.0, 9.0, 10.0, 30.0}) EXPECT_EQ(byName.wind.factor(z), byValue.wind.factor(z)) << t.name;
+    EXPECT_EQ(byName.wind.factor(0.5), byName.wind.factor(t.minimumHeight)) << t.name;  // constant below z_min
+  }
+  EXPECT_NEAR(inletOf("terrain_category: III").wind.factor(30), std::log(30 / 0.3) / std::log(10 / 0.3), 1e-15);
+  auto refusal = [](const std::string& wind) -> std::string {
+    try {
+      inletOf(wind);
+    } catch (const io::InputError& e) {
+      return e.what();
+    }
+    return "accepted";
+  };
+  EXPECT_NE(refusal("terrain_category: II, roughness_length: 0.1").find("is set by terrain_category II"),
+            std::string::npos);
+  EXPECT_NE(refusal("minimum_height: 2").find("needs the roughness length z0"), std::string::npos);  // no z0 at all
+}
+
+}  // namespace velarium::lbm
