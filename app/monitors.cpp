@@ -5,13 +5,22 @@
 
 namespace velarium::app {
 
+namespace {
+const char* kLoadComponents[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
+}
+
 Monitors::Monitors(const io::Config& root, const lbm::FluidCase& fluid, bool withMembrane) {
-  std::set<std::string> seen;
+  // Every named obstacle's force and moment get columns of their own,
+  // OBSTACLE.fx .. OBSTACLE.mz, after the case's monitors.
+  std::set<std::string> seen{"time"};
+  for (const auto& o : fluid.obstacles)
+    for (const char* c : kLoadComponents) seen.insert(o.name + "." + c);
   for (const io::Config& m : root.list("monitors")) {
     if (withMembrane && m.string("type") == "displacement") continue;
     const std::string& name = m.string("name");
-    if (name == "time" || !seen.insert(name).second)
-      m.fail("name", "is used twice (or is 'time'): monitor names are column names and must be unique");
+    if (!seen.insert(name).second)
+      m.fail("name", "is used twice (or is 'time', or an obstacle's column OBSTACLE.fx .. .mz): monitor names are "
+                     "column names and must be unique");
     if (m.string("type") == "obstacle_force") {
       int index = -1;
       for (std::size_t k = 0; k < fluid.obstacles.size(); ++k)
@@ -28,6 +37,11 @@ Monitors::Monitors(const io::Config& root, const lbm::FluidCase& fluid, bool wit
     names_.push_back(name);
     probes_.push_back({at, m.string("quantity")});
   }
+  for (std::size_t k = 0; k < fluid.obstacles.size(); ++k)
+    for (const char* c : kLoadComponents) {
+      names_.push_back(fluid.obstacles[k].name + "." + c);
+      probes_.push_back({{0, 0, 0}, c, int(k)});
+    }
 }
 
 std::vector<double> Monitors::sample(const lbm::FluidSolver& fluid) const {

@@ -11,7 +11,7 @@ void declareObstacleSchema(io::Schema& schema) {
                                "Rigid obstacles: cells whose centre lies inside are solid; walls are interpolated "
                                "bounce-back (Bouzidi et al. 2001) from the signed distance; force and moment by "
                                "momentum exchange (monitor type obstacle_force)");
-  o.string("name", "unique name, used by obstacle_force monitors").required();
+  o.string("name", "unique name; its force (N) and moment (N m, about moment_about) are the columns NAME.fx, .fy, .fz, .mx, .my, .mz of timeseries.csv (and obstacle_force monitors may pick one)").required();
   o.choice("wall", {"interpolated", "central", "multireflection", "halfway"},
            "interpolated: Bouzidi linear bounce-back at the true surface; central: the central linear "
            "interpolation of Ginzburg & d'Humieres 2003 at the true surface (its wall does not move with the "

@@ -66,3 +66,6 @@ foreach(case ${_shipped})
   add_test(NAME app.case_checks.${_name} COMMAND $<TARGET_FILE:velarium> check ${case})
   set_tests_properties(app.case_checks.${_name} PROPERTIES ENVIRONMENT "${_env}" LABELS "mpi1;contract" TIMEOUT 120)
 endforeach()
+
+# Every named obstacle's force and moment are columns of timeseries.csv.
+velarium_test(app_obstacle_loads SOURCES test_obstacle_loads.cpp LIBS velarium_app velarium_test_main RANKS 1 2 TIMEOUT 120)
