@@ -12,15 +12,19 @@ const char* kLoadComponents[6] = {"fx", "fy", "fz", "mx", "my", "mz"};
 Monitors::Monitors(const io::Config& root, const lbm::FluidCase& fluid, bool withMembrane) {
   // Every named obstacle's force and moment get columns of their own,
   // OBSTACLE.fx .. OBSTACLE.mz, after the case's monitors.
+  // An obstacle's own name is taken too: summary.json nests its columns
+  // under it ("monitors": {"box": {"fx": ..}}).
   std::set<std::string> seen{"time"};
-  for (const auto& o : fluid.obstacles)
+  for (const auto& o : fluid.obstacles) {
+    seen.insert(o.name);
     for (const char* c : kLoadComponents) seen.insert(o.name + "." + c);
+  }
   for (const io::Config& m : root.list("monitors")) {
     if (withMembrane && m.string("type") == "displacement") continue;
     const std::string& name = m.string("name");
     if (!seen.insert(name).second)
-      m.fail("name", "is used twice (or is 'time', or an obstacle's column OBSTACLE.fx .. .mz): monitor names are "
-                     "column names and must be unique");
+      m.fail("name", "is used twice (or is 'time', an obstacle's name or its column OBSTACLE.fx .. .mz): monitor "
+                     "names are column names and must be unique");
     if (m.string("type") == "obstacle_force") {
       int index = -1;
       for (std::size_t k = 0; k < fluid.obstacles.size(); ++k)
