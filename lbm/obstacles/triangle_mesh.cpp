@@ -90,20 +90,21 @@ std::optional<std::string> openEdgesProblem(const TriangleMesh& mesh) {
          std::to_string(over) + " to more than two (inside and outside are undefined; close the mesh)";
 }
 
-void writeAsciiStl(const TriangleMesh& mesh, const std::filesystem::path& file) {
-  std::ofstream out(file);
-  out.precision(17);
-  out << "solid velarium\n";
-  for (const auto& t : mesh.triangles) {
-    out << " facet normal 0 0 0\n  outer loop\n";
-    for (int k = 0; k < 3; ++k) {
-      const auto& p = mesh.points[t[k]];
-      out << "   vertex " << p[0] << ' ' << p[1] << ' ' << p[2] << '\n';
-    }
-    out << "  endloop\n endfacet\n";
-  }
-  out << "endsolid velarium\n";
-  if (!out) throw std::runtime_error("cannot write " + file.string());
+void writeTriangleMesh(const TriangleMesh& mesh, const std::filesystem::path& file, MeshFileFormat format) {
+  using Point = CGAL::Simple_cartesian<double>::Point_3;
+  std::vector<Point> pts;
+  pts.reserve(mesh.points.size());
+  for (const auto& p : mesh.points) pts.emplace_back(p[0], p[1], p[2]);
+  std::vector<std::array<std::size_t, 3>> triangles;
+  triangles.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) triangles.push_back({std::size_t(t[0]), std::size_t(t[1]), std::size_t(t[2])});
+  // The file-name overloads open the stream in the mode the format needs.
+  const auto precision = CGAL::parameters::stream_precision(17);
+  const bool ok = format == MeshFileFormat::Obj
+                      ? CGAL::IO::write_OBJ(file.string(), pts, triangles, precision)
+                      : CGAL::IO::write_STL(file.string(), pts, triangles,
+                                            precision.use_binary_mode(format == MeshFileFormat::BinaryStl));
+  if (!ok) throw std::runtime_error("cannot write " + file.string());
 }
 
 }  // namespace velarium::lbm

@@ -28,7 +28,9 @@ TriangleMesh readTriangleMesh(const std::filesystem::path& file);
 // surface, so inside and outside are defined); else what is wrong.
 std::optional<std::string> openEdgesProblem(const TriangleMesh& mesh);
 
-// Writes an ASCII STL (used by tests and validations to build inputs).
-void writeAsciiStl(const TriangleMesh& mesh, const std::filesystem::path& file);
+// Writes the mesh as ASCII STL, binary STL (float vertices) or OBJ, with
+// CGAL's writers (used by tests and validations to build inputs).
+enum class MeshFileFormat { AsciiStl, BinaryStl, Obj };
+void writeTriangleMesh(const TriangleMesh& mesh, const std::filesystem::path& file, MeshFileFormat format);
 
 }  // namespace velarium::lbm

@@ -2,7 +2,9 @@
 // icosahedron written to STL, read back and turned into a level set by
 // OpenVDB) and as the exact primitive: the volume of the cells marked solid
 // (centre inside) against 4/3 pi r^3, within 1 %. The mesh is inscribed in
-// the sphere, so its own enclosed volume is checked too (to 0.2 %).
+// the sphere, so its own enclosed volume is checked too (to 0.2 %). The
+// same mesh written as binary STL and as OBJ must read back closed, with
+// every triangle and the same volume.
 #include "lbm/obstacles/obstacle_set.hpp"
 #include "lbm/obstacles/triangle_mesh.hpp"
 #include "lbm/validation/checks.hpp"
@@ -12,6 +14,7 @@
 #include <filesystem>
 #include <map>
 #include <string>
+#include <utility>
 #include <unistd.h>
 
 namespace velarium::lbm::validation {
@@ -79,12 +82,27 @@ std::vector<io::CheckResult> voxelization(const io::ValidationOptions& options) 
   MPI_Comm_rank(options.comm, &rank);
   const auto file = std::filesystem::temp_directory_path() /
                     ("velarium_sphere_" + std::to_string(::getpid()) + "_" + std::to_string(rank) + ".stl");
-  writeAsciiStl(icosphere(c, r, 5), file);  // 20480 triangles: 0.05 % inscribed deficit
+  const TriangleMesh written = icosphere(c, r, 5);  // 20480 triangles: 0.05 % inscribed deficit
+  writeTriangleMesh(written, file, MeshFileFormat::AsciiStl);
   auto mesh = std::make_shared<TriangleMesh>(readTriangleMesh(file));
   std::filesystem::remove(file);
   out.push_back(boundCheck(name, "sphere STL is closed (0 = yes)", openEdgesProblem(*mesh) ? 1.0 : 0.0, 0.0));
   out.push_back(io::relativeCheck(name, "enclosed volume of the STL sphere vs 4/3 pi r^3", std::abs(mesh->signedVolume()),
                                   exact, 0.002));
+  // The other two file formats read back to the same closed surface (binary
+  // STL holds float vertices: its volume to 1e-6).
+  for (const auto& [format, tolerance] : {std::pair{MeshFileFormat::BinaryStl, 1e-6}, std::pair{MeshFileFormat::Obj, 1e-12}}) {
+    const auto other = std::filesystem::path(file).replace_extension(format == MeshFileFormat::Obj ? ".obj" : ".b.stl");
+    writeTriangleMesh(written, other, format);
+    const TriangleMesh back = readTriangleMesh(other);
+    std::filesystem::remove(other);
+    const std::string label = format == MeshFileFormat::Obj ? "OBJ" : "binary STL";
+    out.push_back(boundCheck(name, "sphere " + label + " is closed with all 20480 triangles (0 = yes)",
+                             openEdgesProblem(back) || back.triangles.size() != written.triangles.size() ? 1.0 : 0.0,
+                             0.0));
+    out.push_back(io::relativeCheck(name, "enclosed volume of the " + label + " sphere vs the ASCII STL's",
+                                    std::abs(back.signedVolume()), std::abs(mesh->signedVolume()), tolerance));
+  }
 
   Obstacle meshSphere;
   meshSphere.name = "mesh";
