@@ -12,20 +12,27 @@
 // bounce-back. Time- and span-averaged u(z) on a plane 3.5 cells behind the
 // inlet and on one 4 cells in front of the sponge, over one flow-through
 // after 1.5 of warm-up. Checks: with the wall function the mean velocity at
-// z_ref changes by at most 5 % from inlet to outlet (the bound), and
-// the outlet profile's rms deviation from the log law over the lower half
-// is smaller with the wall function than with bounce-back (ratio < 1).
+// z_ref changes by at most 5 % from inlet to outlet (the bound), the
+// outlet profile's rms deviation from the log law over the lower half is
+// smaller with the wall function than with bounce-back (ratio < 1).
+#include "lbm/inflow/synthetic_turbulence.hpp"
+#include "lbm/lattice.hpp"
 #include "lbm/options/fluid_case.hpp"
+#include "lbm/solver/case_fluid.hpp"
 #include "lbm/solver/fluid_solver.hpp"
 #include "lbm/validation/checks.hpp"
 #include "lbm/validation/support.hpp"
 
 #include <mpi.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace velarium::lbm::validation {
@@ -34,6 +41,39 @@ namespace {
 
 struct Profiles {
   std::vector<double> inlet, outlet;  // m/s, mean u per cell layer
+  // Study (VELARIUM_ABL_TRACE): the synthetic turbulence 3.5 cells behind the
+  // inlet (VELARIUM_ABL_X0 picks another plane), over one period of its frozen
+  // box: sigma_i / u_ref and the integral length scale (m) of each component,
+  // from the rows above the first cell and below the top one.
+  std::array<double, 3> intensity{}, lengthScale{};
+  long station = 3;  // cells behind the inlet of that plane
+};
+
+// Running sums of the velocity at every (y, z) of one x plane: enough for
+// the variance about each row's mean and for the integral length scale of
+// a signal periodic in time (turbulent_inflow.cpp has the derivation).
+struct PlaneStatistics {
+  int ny = 0, nz = 0;
+  long samples = 0;
+  std::vector<double> sum, sumSq;  // [component][z][y]
+  PlaneStatistics(int ny_, int nz_) : ny(ny_), nz(nz_), sum(3 * std::size_t(ny_) * nz_), sumSq(sum.size()) {}
+  // sigma of component c over rows z0..z1-1 and L / box period (in the box's lengths).
+  std::pair<double, double> sigmaAndLengthFraction(int c, int z0, int z1) const {
+    double var = 0, meanSq = 0;
+    for (int z = z0; z < z1; ++z) {
+      const double* s1 = sum.data() + (std::size_t(c) * nz + z) * ny;
+      const double* s2 = sumSq.data() + (std::size_t(c) * nz + z) * ny;
+      double mean = 0;
+      for (int y = 0; y < ny; ++y) mean += s1[y];
+      mean /= double(ny) * double(samples);
+      for (int y = 0; y < ny; ++y) {
+        const double m = s1[y] / double(samples);
+        var += s2[y] / double(samples) - 2 * mean * m + mean * mean;
+        meanSq += (m - mean) * (m - mean);
+      }
+    }
+    return {std::sqrt(var / double(ny * (z1 - z0))), 0.5 * meanSq / var};
+  }
 };
 
 Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, double uRef, MPI_Comm comm) {
@@ -77,17 +117,47 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
   c.faces[5].type = FaceType::Slip;
 
   const auto solver = makeFluidSolver(c, comm);
+  const auto* caseFluid = dynamic_cast<const CaseFluid<D3Q19, double>*>(solver.get());
+  if (!caseFluid) throw std::logic_error("atmospheric-boundary-layer: expected a D3Q19 double fluid");
   const double uLat = 0.06;
   const long flowThrough = std::lround(Lx / uLat);
   const long warmup = 3 * flowThrough / 2, every = 20;
-  const long stations[2] = {3, Lx - H / 2 - 4};
+  const long stations[2] = {std::getenv("VELARIUM_ABL_X0") ? std::atol(std::getenv("VELARIUM_ABL_X0")) : 3, Lx - H / 2 - 4};
   const int n = block;
+  // The same box the inlet carries in (case_geometry.cpp), for its period.
+  const SyntheticTurbulence box(in.turbulence, Ly, H, dx, uRef);
+  const bool study = std::getenv("VELARIUM_ABL_TRACE") != nullptr;
+  const long period = study ? std::lround(box.boxLength() / uLat) : 0;
+  PlaneStatistics turbulence(Ly, H);
   std::vector<double> sum(2 * H, 0.0);
   long samples = 0;
   for (long s = 0; s < warmup; ++s) solver->step();
-  for (long s = 0; s < flowThrough; ++s) {
+  for (long s = 0; s < std::max(flowThrough, period); ++s) {
     solver->step();
-    if (s % every != 0) continue;
+    if (study && s < period && s % 2 == 0) {  // the inlet plane's turbulence, every second step
+      std::vector<double> local(3 * std::size_t(Ly) * H, 0.0);
+      const auto& fluid = caseFluid->lattice();
+      for (std::size_t lb = 0; lb < fluid.blocks().size(); ++lb) {
+        const auto& b = fluid.blocks()[lb];
+        if (b.coord[0] != stations[0] / n) continue;
+        const auto m = fluid.macroscopic(int(lb));
+        for (int z = 0; z < n; ++z)
+          for (int y = 0; y < n; ++y) {
+            const std::size_t q = (std::size_t(z) * n + y) * n + stations[0] % n;
+            const std::size_t p = std::size_t(b.coord[2] * n + z) * Ly + std::size_t(b.coord[1] * n + y);
+            local[p] = m.ux[q];
+            local[std::size_t(Ly) * H + p] = m.uy[q];
+            local[2 * std::size_t(Ly) * H + p] = m.uz[q];
+          }
+      }
+      MPI_Allreduce(MPI_IN_PLACE, local.data(), int(local.size()), MPI_DOUBLE, MPI_SUM, comm);
+      for (std::size_t i = 0; i < local.size(); ++i) {
+        turbulence.sum[i] += local[i];
+        turbulence.sumSq[i] += local[i] * local[i];
+      }
+      ++turbulence.samples;
+    }
+    if (s >= flowThrough || s % every != 0) continue;
     ++samples;
     const FieldSnapshot f = solver->fields();
     const std::size_t per = std::size_t(n) * n * n;
@@ -106,6 +176,21 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
   for (int z = 0; z < H; ++z) {
     p.inlet.push_back(sum[z] / double(samples * Ly));
     p.outlet.push_back(sum[H + z] / double(samples * Ly));
+  }
+  p.station = stations[0];
+  if (!study) return p;
+  for (int z = 0; z < H; ++z) {
+    std::printf("%s ground, row %2d: sigma/u_ref, L (m):", wallFunction ? "wall-function" : "bounce-back", z);
+    for (int k = 0; k < 3; ++k) {
+      const auto [sigma, fraction] = turbulence.sigmaAndLengthFraction(k, z, z + 1);
+      std::printf("  %c %.4f %.2f", "uvw"[k], sigma / uLat, fraction * box.boxLength() * dx);
+    }
+    std::printf("\n");
+  }
+  for (int k = 0; k < 3; ++k) {
+    const auto [sigma, fraction] = turbulence.sigmaAndLengthFraction(k, 1, H - 1);
+    p.intensity[k] = sigma / uLat;  // lattice velocities: u_ref is uLat
+    p.lengthScale[k] = fraction * box.boxLength() * dx;
   }
   return p;
 }
@@ -141,6 +226,14 @@ std::vector<io::CheckResult> atmosphericBoundaryLayer(const io::ValidationOption
   }
   const std::string tag = "H=" + std::to_string(H) + " cells, z_ref=" + std::to_string(int(std::lround(zRef))) + " m: ";
   std::vector<io::CheckResult> out;
+  // The synthetic turbulence near the inlet: a study (VELARIUM_ABL_TRACE),
+  // not a check, because it misses the targets here (see README); the
+  // uniform-inflow validation turbulent-inflow checks them.
+  if (std::getenv("VELARIUM_ABL_TRACE"))
+    for (int k = 0; k < 3; ++k)
+      std::printf("wall function, %c at x = %ld.5 cells: sigma/u_ref %.4f (target %.2f), L %.2f m (target %.1f)\n",
+                  "uvw"[k], wall.station, wall.intensity[k], std::array{0.10, 0.08, 0.06}[k], wall.lengthScale[k],
+                  std::array{4.0, 2.5, 2.0}[k] * dx);
   out.push_back(io::relativeCheck(name, tag + "wall function: mean u(z_ref) at the outlet vs at the inlet",
                                   wall.outlet[kRef], wall.inlet[kRef], 0.05));
   out.push_back(boundCheck(name,
