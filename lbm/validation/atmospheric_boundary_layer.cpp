@@ -57,15 +57,17 @@ struct PlaneStatistics {
   long samples = 0;
   std::vector<double> sum, sumSq;  // [component][z][y]
   PlaneStatistics(int ny_, int nz_) : ny(ny_), nz(nz_), sum(3 * std::size_t(ny_) * nz_), sumSq(sum.size()) {}
-  // sigma of component c over rows z0..z1-1 and L / box period (in the box's lengths).
-  std::pair<double, double> sigmaAndLengthFraction(int c, int z0, int z1) const {
+  // sigma of component c over rows z0..z1-1 about the mean flow meanOf(z),
+  // and L over the box period (a fraction of the box's length). The mean
+  // must be the inflow's, not the rows' own: those hold part of the field's
+  // streamwise-constant modes, which carry L.
+  template <class Mean>
+  std::pair<double, double> sigmaAndLengthFraction(int c, int z0, int z1, Mean&& meanOf) const {
     double var = 0, meanSq = 0;
     for (int z = z0; z < z1; ++z) {
       const double* s1 = sum.data() + (std::size_t(c) * nz + z) * ny;
       const double* s2 = sumSq.data() + (std::size_t(c) * nz + z) * ny;
-      double mean = 0;
-      for (int y = 0; y < ny; ++y) mean += s1[y];
-      mean /= double(ny) * double(samples);
+      const double mean = meanOf(z);
       for (int y = 0; y < ny; ++y) {
         const double m = s1[y] / double(samples);
         var += s2[y] / double(samples) - 2 * mean * m + mean * mean;
@@ -128,13 +130,13 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
   const SyntheticTurbulence box(in.turbulence, Ly, H, dx, uRef);
   const bool study = std::getenv("VELARIUM_ABL_TRACE") != nullptr;
   const long period = study ? std::lround(box.boxLength() / uLat) : 0;
-  PlaneStatistics turbulence(Ly, H);
+  PlaneStatistics turbulence(Ly, H), imposed(Ly, H);
   std::vector<double> sum(2 * H, 0.0);
   long samples = 0;
   for (long s = 0; s < warmup; ++s) solver->step();
   for (long s = 0; s < std::max(flowThrough, period); ++s) {
     solver->step();
-    if (study && s < period && s % 2 == 0) {  // the inlet plane's turbulence, every second step
+    if (study && s < period && (warmup + s + 1) % 2 == 0) {  // the inlet plane's turbulence, after even steps (as turbulent-inflow)
       std::vector<double> local(3 * std::size_t(Ly) * H, 0.0);
       const auto& fluid = caseFluid->lattice();
       for (std::size_t lb = 0; lb < fluid.blocks().size(); ++lb) {
@@ -156,6 +158,16 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
         turbulence.sumSq[i] += local[i] * local[i];
       }
       ++turbulence.samples;
+      // What the inlet imposes at this time, for comparison.
+      const double t = double(warmup + s + 1) * *c.unitsInput.dt;
+      for (int k = 0; k < 3; ++k)
+        for (int z = 0; z < H; ++z)
+          for (int y = 0; y < Ly; ++y) {
+            const double v = box.fluctuation(k, y, z, t) / uRef * uLat;
+            imposed.sum[(std::size_t(k) * H + z) * Ly + y] += v;
+            imposed.sumSq[(std::size_t(k) * H + z) * Ly + y] += v * v;
+          }
+      ++imposed.samples;
     }
     if (s >= flowThrough || s % every != 0) continue;
     ++samples;
@@ -179,16 +191,24 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
   }
   p.station = stations[0];
   if (!study) return p;
+  // The inflow's mean: the log profile along x, nothing across.
+  auto inflowMean = [&](int k) {
+    return [&, k](int z) { return k == 0 ? uLat * in.wind.factor((z + 0.5) * dx) : 0.0; };
+  };
   for (int z = 0; z < H; ++z) {
     std::printf("%s ground, row %2d: sigma/u_ref, L (m):", wallFunction ? "wall-function" : "bounce-back", z);
     for (int k = 0; k < 3; ++k) {
-      const auto [sigma, fraction] = turbulence.sigmaAndLengthFraction(k, z, z + 1);
+      const auto [sigma, fraction] = turbulence.sigmaAndLengthFraction(k, z, z + 1, inflowMean(k));
       std::printf("  %c %.4f %.2f", "uvw"[k], sigma / uLat, fraction * box.boxLength() * dx);
     }
     std::printf("\n");
   }
   for (int k = 0; k < 3; ++k) {
-    const auto [sigma, fraction] = turbulence.sigmaAndLengthFraction(k, 1, H - 1);
+    const auto [sigma, fraction] = imposed.sigmaAndLengthFraction(k, 3, H - 3, [](int) { return 0.0; });
+    std::printf("imposed %c: sigma/u_ref %.4f, L %.2f m\n", "uvw"[k], sigma / uLat, fraction * box.boxLength() * dx);
+  }
+  for (int k = 0; k < 3; ++k) {
+    const auto [sigma, fraction] = turbulence.sigmaAndLengthFraction(k, 3, H - 3, inflowMean(k));
     p.intensity[k] = sigma / uLat;  // lattice velocities: u_ref is uLat
     p.lengthScale[k] = fraction * box.boxLength() * dx;
   }
