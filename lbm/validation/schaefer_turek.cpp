@@ -11,7 +11,10 @@
 // Quasi-2D: one block of 8 cells deep, periodic in z, the cylinder spanning
 // it; halfway walls at y = 0 and H, the inlet half a cell before x = 0, the
 // outlet after the last whole block beyond 2.2 m (2.214 m at H = 40 cells).
-// The cylinder is an obstacle with Bouzidi walls, loads by momentum exchange.
+// The cylinder is an obstacle (2D-1: multi-reflection walls; 2D-2 and
+// 3D-1Z: Bouzidi; multi-reflection loses accuracy and stability as tau
+// nears 1/2, see README), loads by
+// momentum exchange.
 //
 // The same set-up (`CylinderChannel`) runs the benchmark's 3D-1Z (Re = 20,
 // a 2.5 m long channel of 0.41 x 0.41 m, walls on all four sides, the
@@ -395,9 +398,10 @@ std::vector<io::CheckResult> schaeferTurek2D2(const io::ValidationOptions& optio
   cc.shedding = true;
   cc.maxTime = 20;
   std::vector<io::CheckResult> out;
-  // D = 9.8 cells (H = 40) diverges at tau = 0.52; one grid of D = 15.6
-  // (7 min on one loaded thread; H = 80, 12 min, is not closer: see README).
-  const auto heights = heightsOr({64});
+  // D = 9.8 cells (H = 40) diverges at tau = 0.52; D = 15.6 (H = 64) is a
+  // start (c_D,max +2.2 %, checked to 5 %); D = 31.2 (H = 128, tau = 0.562)
+  // meets the benchmark (14 min for both on 2 threads; see README).
+  const auto heights = heightsOr({64, 128});
   const double uMax = envOr("VELARIUM_ST_UMAX", 0.1);
   CylinderResult previous;
   bool havePrevious = false;
