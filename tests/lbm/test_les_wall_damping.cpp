@@ -11,6 +11,7 @@
 // Pi^neq_xz = P) comes back as (1 - omega_eff) times itself with BGK: omega_eff
 // per cell, tau_eff = 1/omega_eff, and |S| = 2 |S_xz| = 3 |P| / tau_eff from
 // Pi^neq = -2 rho c_s^2 tau_eff S.
+#include "lattice_units_box.hpp"
 #include "lbm/lattice.hpp"
 #include "lbm/les/wall_damping_law.hpp"
 #include "lbm/solver/case_fluid.hpp"
@@ -26,22 +27,12 @@ namespace {
 using Law = LesWallDamping::Law;
 
 FluidCase shearBox(Law law, double frictionVelocity = 0) {
-  FluidCase c;
-  c.collision.model = CollisionModel::BGK;
+  FluidCase c = test::latticeUnitsBox({16, 16, 96}, 16, CollisionModel::BGK);
   c.collision.les = true;
   c.collision.smagorinsky = 0.14;
   c.lesWallDamping.law = law;
   c.lesWallDamping.exponent = 2;
   c.lesWallDamping.frictionVelocity = frictionVelocity;
-  c.blockSize = 16;
-  c.cells = {16, 16, 96};
-  c.min = {0, 0, 0};
-  c.max = {16, 16, 96};
-  c.unitsInput.dx = 1;
-  c.unitsInput.dt = 1;
-  c.unitsInput.viscosity = 0.1 / 3;  // tau = 0.6
-  c.unitsInput.referenceVelocity = 0.1;
-  c.collision.tau = c.units().tau();
   c.faces[0].type = c.faces[1].type = FaceType::Periodic;
   c.faces[2].type = c.faces[3].type = FaceType::Periodic;
   c.faces[4].type = FaceType::Wall;  // smooth ground: z0 = 0

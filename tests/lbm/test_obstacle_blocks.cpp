@@ -5,6 +5,7 @@
 // (counted here from the sphere's equation), and the flow around it (halfway
 // walls, so mass is exactly conserved) must keep its mass to round-off:
 // the missing blocks take part in nothing. Run on 1 and 2 ranks.
+#include "lattice_units_box.hpp"
 #include "lbm/lattice.hpp"
 #include "lbm/solver/case_fluid.hpp"
 
@@ -17,17 +18,7 @@ namespace velarium::lbm {
 namespace {
 
 FluidCase sphereInPeriodicBox() {
-  FluidCase c;
-  c.collision.model = CollisionModel::TRT;
-  c.blockSize = 8;
-  c.cells = {48, 32, 32};
-  c.min = {0, 0, 0};
-  c.max = {48, 32, 32};
-  c.unitsInput.dx = 1;
-  c.unitsInput.dt = 1;
-  c.unitsInput.viscosity = 0.1 / 3;  // tau = 0.6
-  c.unitsInput.referenceVelocity = 0.1;
-  c.collision.tau = c.units().tau();
+  FluidCase c = test::latticeUnitsBox({48, 32, 32}, 8, CollisionModel::TRT);
   for (auto& f : c.faces) f.type = FaceType::Periodic;
   c.initialVelocity = {0.05, 0.01, 0};
   Obstacle sphere;
