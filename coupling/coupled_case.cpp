@@ -92,7 +92,8 @@ class CaseCoupling final : public CoupledSimulation {
     reference_ = referenceOf(model);
     const std::array<double, 3> origin = fc.min;
     origin_ = origin;
-    FluidStepHooks hooks{[this] { fluid_.step(); }, [this] { fluid_.resetForces(); }};
+    FluidStepHooks<L, Real> hooks{[this](const typename lbm::Fluid<L, Real>::StepHooks& h) { fluid_.step(h); },
+                                  [this] { fluid_.resetForces(); }};
     immersed_.emplace(fluid_.lattice(), units, origin, reference_, topology, ip, hooks);
     checkInDomain(root, fc);
     const double offset = ibCase_.pressureOffset ? *ibCase_.pressureOffset / dx : 3.0;

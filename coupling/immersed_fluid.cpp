@@ -24,7 +24,7 @@ double seconds() {
 template <class L, class Real>
 ImmersedFluid<L, Real>::ImmersedFluid(lbm::Fluid<L, Real>& fluid, const lbm::Units& units,
                                       const std::array<double, 3>& origin, const Eigen::VectorXd& reference,
-                                      ibm::Surface topology, ImmersedFluidParams params, FluidStepHooks hooks)
+                                      ibm::Surface topology, ImmersedFluidParams params, FluidStepHooks<L, Real> hooks)
     : fluid_(fluid),
       units_(units),
       origin_(origin),
@@ -38,7 +38,7 @@ ImmersedFluid<L, Real>::ImmersedFluid(lbm::Fluid<L, Real>& fluid, const lbm::Uni
   surface_.velocities.assign(n, {0, 0, 0});
   for (int i = 0; i < n; ++i)
     for (int d = 0; d < 3; ++d) surface_.nodes[i][d] = (reference[3 * i + d] - origin[d]) / units.dx();
-  if (!hooks_.step) hooks_.step = [&fluid] { fluid.step(); };
+  if (!hooks_.step) hooks_.step = [&fluid](const typename lbm::Fluid<L, Real>::StepHooks& h) { fluid.step(h); };
   if (!hooks_.resetForces) hooks_.resetForces = [&fluid] { fluid.clearForces(); };
   markers_ = ibm::Markers(surface_, params.markerSpacing);
   map_ = NodeMarkerMap(surface_, markers_.element, markers_.local);
@@ -68,6 +68,7 @@ void ImmersedFluid<L, Real>::restore() {
   const double t0 = seconds();
   snapshot_.restore(fluid_);
   forcing_.forgetForce();  // the force arrays are the window start's now
+  forcing_.forgetMoments();  // and so are the populations
   snapshotSeconds_ += seconds() - t0;
 }
 
@@ -92,9 +93,11 @@ Eigen::VectorXd ImmersedFluid<L, Real>::advance(const Eigen::VectorXd& d0, const
     markers_.update(surface_);
     // The body force is constant, so while the force arrays hold the last
     // step's forcing, withdrawing it equals clearing and re-adding the body
-    // force (bitwise), at a fraction of the cost (ibm/forcing.hpp).
+    // force (bitwise), at a fraction of the cost (ibm/forcing.hpp); the
+    // write-back into the force arrays waits for the step (its hooks), so
+    // whatever reads them before it must flush().
     if (forcing_.holdsForce()) {
-      report_ = forcing_.reapply(fluid_, markers_);
+      report_ = forcing_.reapplyDeferred(fluid_, markers_);
     } else {
       hooks_.resetForces();
       report_ = forcing_.apply(fluid_, markers_);
@@ -102,6 +105,7 @@ Eigen::VectorXd ImmersedFluid<L, Real>::advance(const Eigen::VectorXd& d0, const
     for (int m = 0; m < M; ++m)
       for (int d = 0; d < 3; ++d) load[m][d] -= markers_.force[m][d] * markers_.area[m];
     if (probe_) {
+      forcing_.flush(fluid_);  // the probe reads the force arrays
       // The dropped side pushed with p n (minus side) or -p n (plus side).
       const auto p = probe_->measure(fluid_, markers_);
       const bool plus = params_.dropSide == DropSide::Plus;
@@ -113,7 +117,7 @@ Eigen::VectorXd ImmersedFluid<L, Real>::advance(const Eigen::VectorXd& d0, const
       }
     }
     const double t1 = seconds();
-    hooks_.step();
+    hooks_.step(forcing_.stepHooks(fluid_));  // the forcing's moments and write-back inside the step
     const double t2 = seconds();
     ibmSeconds_ += t1 - t0;
     lbmSeconds_ += t2 - t1;

@@ -37,10 +37,13 @@ struct ImmersedFluidParams {
 
 // What one fluid step is beyond the lattice kernel: a case's fluid adds its
 // obstacle links and sponge after the kernel and keeps its body force in the
-// force fields (lbm::CaseFluid). Empty members mean Fluid::step() and
+// force fields (lbm::CaseFluid). step gets the forcing's plane hooks (the
+// moments and the deferred write-back, ibm::Forcing::stepHooks) and must
+// pass them to the lattice's step. Empty members mean Fluid::step(hooks) and
 // Fluid::clearForces().
+template <class L, class Real>
 struct FluidStepHooks {
-  std::function<void()> step;
+  std::function<void(const typename lbm::Fluid<L, Real>::StepHooks&)> step;
   std::function<void()> resetForces;
 };
 
@@ -52,7 +55,7 @@ class ImmersedFluid final : public FluidSide {
   // origin: SI position of lattice x = 0.
   ImmersedFluid(lbm::Fluid<L, Real>& fluid, const lbm::Units& units, const std::array<double, 3>& origin,
                 const Eigen::VectorXd& reference, ibm::Surface topology, ImmersedFluidParams params,
-                FluidStepHooks hooks = {});
+                FluidStepHooks<L, Real> hooks = {});
 
   void snapshot() override;
   void restore() override;
@@ -75,7 +78,7 @@ class ImmersedFluid final : public FluidSide {
   Eigen::VectorXd reference_;
   ibm::Surface surface_;
   ImmersedFluidParams params_;
-  FluidStepHooks hooks_;
+  FluidStepHooks<L, Real> hooks_;
   ibm::Markers markers_;
   ibm::ForcingReport report_;
   NodeMarkerMap map_;

@@ -51,13 +51,16 @@ void CaseFluid<L, Real>::resetForces() {
 }
 
 template <class L, class Real>
-void CaseFluid<L, Real>::step() {
+void CaseFluid<L, Real>::step(const typename Fluid<L, Real>::StepHooks& extra) {
   sponge_.prepare(fluid_);
-  fluid_.step([this](int lb, int z) {
+  typename Fluid<L, Real>::StepHooks hooks = extra;
+  hooks.beforeNaturalPlane = [this, &extra](int lb, int z) {
     inlet_.applyPlane(fluid_, lb, z);
     for (const auto& g : grounds_) g.applyPlane(fluid_, lb, z);
     sponge_.applyPlane(fluid_, lb, z);
-  });
+    if (extra.beforeNaturalPlane) extra.beforeNaturalPlane(lb, z);
+  };
+  fluid_.step(hooks);
   links_.apply(fluid_);
 }
 

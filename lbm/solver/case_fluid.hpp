@@ -25,7 +25,10 @@ class CaseFluid final : public FluidSolver {
 
   // Kernel and ghost exchange with the inlet layer, wall functions and
   // sponge run plane by plane inside it (even steps), then the obstacle links.
-  void step() override;
+  void step() override { step({}); }
+  // The same with a caller's hooks (the immersed boundary's moments and
+  // deferred write-back): its beforeNaturalPlane runs after the case's own.
+  void step(const typename Fluid<L, Real>::StepHooks& extra);
   // Force fields back to the case's body force alone (zero without one):
   // what a step starts from before the immersed boundary adds its forcing.
   void resetForces();
