@@ -91,6 +91,8 @@ Eigen::VectorXd ImmersedFluid<L, Real>::advance(const Eigen::VectorXd& d0, const
         surface_.nodes[i][d] = (reference_[3 * i + d] + u - origin_[d]) / units_.dx();
       }
     markers_.update(surface_);
+    // lastForcing() reports the window's last step: only its slip is measured.
+    forcing_.measureSlip(s == k - 1);
     // The body force is constant, so while the force arrays hold the last
     // step's forcing, withdrawing it equals clearing and re-adding the body
     // force (bitwise), at a fraction of the cost (ibm/forcing.hpp); the

@@ -63,7 +63,8 @@ class ImmersedFluid final : public FluidSide {
   double health() const override { return health_; }
 
   const ibm::Markers& markers() const { return markers_; }
-  // Forcing report of the last fluid step (slip, Lagrangian force).
+  // Forcing report of the last fluid step (slip, Lagrangian force), the
+  // window's last step after advance().
   const ibm::ForcingReport& lastForcing() const { return report_; }
   int stepsPer(double dt) const;
   double ibmSeconds() const { return ibmSeconds_; }

@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -375,33 +376,34 @@ void Forcing<L, Real>::takeMoments(const lbm::Fluid<L, Real>& fluid, int lb, int
 }
 
 template <class L, class Real>
-template <int C>
+template <int C, bool Weight>
 void Forcing<L, Real>::interpolate(const std::array<Field, C>& fields, std::vector<double>& out, MPI_Comm comm) {
+  constexpr int N = C + (Weight ? 1 : 0);  // sums per marker
   const int np = stencils_.points();
-  out.resize(std::size_t(np) * C);
+  out.resize(std::size_t(np) * N);
   // Markers two at a time where both are fast (see Stencils::sumPair).
   auto alone = [&](int p) { return stencils_.computes(p) && stencils_.marker(p).split < 0; };
 #pragma omp parallel for schedule(static)
   for (int pp = 0; pp < (np + 1) / 2; ++pp) {
     const int p = 2 * pp, q = p + 1;
     if (q < np && alone(p) && alone(q) && stencils_.fast(p) && stencils_.fast(q)) {
-      stencils_.sumPair<C>(p, q, fields, &out[std::size_t(p) * C], &out[std::size_t(q) * C]);
+      stencils_.sumPair<C, Weight>(p, q, fields, &out[std::size_t(p) * N], &out[std::size_t(q) * N]);
       continue;
     }
-    if (alone(p)) stencils_.sum<C>(p, fields, &out[std::size_t(p) * C]);
-    if (q < np && alone(q)) stencils_.sum<C>(q, fields, &out[std::size_t(q) * C]);
+    if (alone(p)) stencils_.sum<C, Weight>(p, fields, &out[std::size_t(p) * N]);
+    if (q < np && alone(q)) stencils_.sum<C, Weight>(q, fields, &out[std::size_t(q) * N]);
   }
   // Split markers: slot products reduced one by one, then summed in the
   // canonical order (see stencils.hpp); only their slots travel.
   const auto& split = stencils_.splitMarkers();
   if (split.empty()) return;
-  const std::size_t per = std::size_t(Stencils::kSlots) * C;
+  const std::size_t per = std::size_t(Stencils::kSlots) * N;
   splitBuf_.assign(split.size() * per, 0.0);
   for (std::size_t i = 0; i < split.size(); ++i)
-    if (stencils_.computes(split[i])) stencils_.slotProducts<C>(split[i], fields, &splitBuf_[i * per]);
+    if (stencils_.computes(split[i])) stencils_.slotProducts<C, Weight>(split[i], fields, &splitBuf_[i * per]);
   MPI_Allreduce(MPI_IN_PLACE, splitBuf_.data(), int(splitBuf_.size()), MPI_DOUBLE, MPI_SUM, comm);
   for (std::size_t i = 0; i < split.size(); ++i)
-    Stencils::canonicalSum<C>(&splitBuf_[i * per], &out[std::size_t(split[i]) * C]);
+    Stencils::canonicalSum<N>(&splitBuf_[i * per], &out[std::size_t(split[i]) * N]);
 }
 
 template <class L, class Real>
@@ -474,7 +476,7 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
   loadMoments(fluid, restored);
 
   // First pass also gives each marker its fluid weight W and density.
-  interpolate<5>({ONE, RHO, UX, UY, UZ}, first_, comm);
+  interpolate<4, true>({RHO, UX, UY, UZ}, first_, comm);
   W_.assign(np, 0.0);
   scale_.assign(np, 0.0);
   rhoM_.assign(np, 0.0);
@@ -536,14 +538,18 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
       stencils_.spread(p, dF, scale_[p]);
     }
   }
-  interpolateVelocity(result_, comm);
+  // The slip left after the k iterations takes one more velocity pass; it
+  // serves only the report, so it is skipped when not asked for.
+  const bool slipAfter = measureSlip_;
+  if (slipAfter) interpolateVelocity(result_, comm);
   for (int p = 0; p < np; ++p) {
     if (stencils_.marker(p).owner != rank) continue;
-    for (int d = 0; d < 3; ++d) uM_[p][d] = (first_[std::size_t(p) * 5 + 2 + d] + result_[std::size_t(p) * 3 + d]) / W_[p];
     double* g = &gather_[std::size_t(p) * 5];
     g[0] = force_[p][0];
     g[1] = force_[p][1];
     g[2] = force_[p][2];
+    if (!slipAfter) continue;
+    for (int d = 0; d < 3; ++d) uM_[p][d] = (first_[std::size_t(p) * 5 + 2 + d] + result_[std::size_t(p) * 3 + d]) / W_[p];
     g[4] = slip(p);
   }
   for (int p = 0; p < np; ++p)  // non-owners of split markers send zeros
@@ -562,6 +568,7 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
     for (int d = 0; d < 3; ++d) rep.lagrangianForce[d] += g[d] * markers.area[p];
   }
   rep.slipRms = np > 0 ? std::sqrt(sum2 / np) : 0;
+  if (!slipAfter) rep.slipMax = rep.slipRms = std::numeric_limits<double>::quiet_NaN();
 
   const std::size_t cells = fluid.shape().cells;
   std::array<double, 3> local{0, 0, 0};

@@ -53,8 +53,8 @@ struct ForcingParams {
 
 struct ForcingReport {
   double slipBefore = 0;    // max |U - u*| over markers before forcing (lattice velocity; free slip: normal part)
-  double slipMax = 0;       // max |U - u| after the k iterations
-  double slipRms = 0;       // rms |U - u| after the k iterations
+  double slipMax = 0;       // max |U - u| after the k iterations (NaN: not measured, Forcing::measureSlip)
+  double slipRms = 0;       // rms |U - u| after the k iterations (NaN: not measured)
   std::array<double, 3> lagrangianForce{0, 0, 0};  // sum of force * area: the force on the fluid
   std::array<double, 3> eulerianForce{0, 0, 0};    // sum of the spread cell forces, all ranks
 };
@@ -107,6 +107,13 @@ class Forcing {
   //    forgetMoments().
   typename lbm::Fluid<L, Real>::StepHooks stepHooks(lbm::Fluid<L, Real>& fluid);
   void forgetMoments() { early_.fluid = nullptr; }
+  // Whether apply() and reapply*() measure the slip left after the k
+  // iterations (slipMax, slipRms; on by default). It takes one velocity pass
+  // more than the forcing needs (about a tenth of the IB time in the bench,
+  // 3 iterations), so
+  // a run steps with it off and turns it on for the steps it reports (the
+  // marker and cell forces are the same either way).
+  void measureSlip(bool on) { measureSlip_ = on; }
   // Rows of touched cells whose moments the last apply() took from the hook.
   long momentsTaken() const { return momentsTaken_; }
   // The stencils are kept while the markers stay put; call this after
@@ -126,8 +133,9 @@ class Forcing {
   ForcingReport reapply(lbm::Fluid<L, Real>& fluid, Markers& markers, bool defer);
   // saved_ + the IB force into the blocks' kernel cells of rows [first, last).
   void writeBack(lbm::Fluid<L, Real>& fluid, int first, int last);
-  // Weighted sums of C scratch fields at every marker this rank computes.
-  template <int C>
+  // Weighted sums of C scratch fields at every marker this rank computes
+  // (Weight: the weight sum first, see Stencils::sum).
+  template <int C, bool Weight = false>
   void interpolate(const std::array<Field, C>& fields, std::vector<double>& out, MPI_Comm comm);
   // Weighted sums of f / (2 rho) at every marker this rank computes: the
   // velocity change by the force spread so far (the iterations).
@@ -140,6 +148,7 @@ class Forcing {
   std::vector<std::array<double, 3>> uM_, force_;
   std::vector<std::array<Real, 3>> saved_;  // force before the last apply, per stencils_.cells()
   bool withdrawable_ = false;
+  bool measureSlip_ = true;
   bool pending_ = false;  // a deferred write-back waits for the next step (or flush)
   // Moments taken during a step (stepHooks): rho and the populations'
   // momentum (no force yet) in the RHO, UX, UY, UZ fields of the rows marked

@@ -336,10 +336,9 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
   // Room for a 4-wide load past the last span. Entries that are no kernel
   // cell (padding, gaps, the room past the end) only ever meet zero weights,
   // so they need only be finite: the fields keep whatever finite values the
-  // last layout left (no sweep over all of them), and ONE is 1 throughout.
+  // last layout left (no sweep over all of them).
   stride_ = (std::size_t(next) + 4 + 7) / 8 * 8;
   fields_.resize(std::size_t(kFields) * stride_, 0.0);
-  std::fill_n(field(ONE), stride_, 1.0);
 
   lastPoints_ = points;
   lastTypes_ = types;

@@ -53,9 +53,9 @@ inline void store(double* p, v4 v) { std::memcpy(p, &v, sizeof v); }
 }  // namespace simd
 
 // Scratch fields (compact, see field()): u* and rho of the touched cells,
-// the force spread so far, 1/(2 rho) and 1 on kernel cells.
-// FX, FY, FZ adjacent (cleared in one sweep); ONE is 1 (set by build).
-enum Field : int { UX, UY, UZ, FX, FY, FZ, RINV2, RHO, ONE, kFields };
+// the force spread so far, 1/(2 rho). FX, FY, FZ adjacent (cleared in one
+// sweep). (The weight sum W takes no field of ones: w * 1 is w, bitwise.)
+enum Field : int { UX, UY, UZ, FX, FY, FZ, RINV2, RHO, kFields };
 
 class Stencils {
  public:
@@ -131,12 +131,15 @@ class Stencils {
   double* field(Field f) { return fields_.data() + std::size_t(f) * stride_; }
   std::size_t stride() const { return stride_; }  // values per field
 
-  // Canonical weighted sums of C fields over marker p's local slots.
-  template <int C>
+  // Canonical weighted sums of C fields over marker p's local slots;
+  // Weight: the sum of the weights first (out[0], then the C fields' sums in
+  // out[1..C]), as the weighted sum of a field of ones would be.
+  template <int C, bool Weight = false>
   void sum(int p, const std::array<Field, C>& fields, double* out);
-  // Per-slot products (64 x C, slot-major) of a split marker's local slots,
-  // zeros elsewhere; canonicalSum adds such a buffer in the canonical order.
-  template <int C>
+  // Per-slot products (64 x (Weight + C), slot-major) of a split marker's
+  // local slots, zeros elsewhere; canonicalSum adds such a buffer in the
+  // canonical order.
+  template <int C, bool Weight = false>
   void slotProducts(int p, const std::array<Field, C>& fields, double* out);
   template <int C>
   static void canonicalSum(const double* slots, double* out);
@@ -150,7 +153,7 @@ class Stencils {
   // a marker's sum is one chain of dependent adds per lane, so one marker
   // at a time waited for the adds' latency; two chains overlap.
   bool fast(int p) const { return markers_[p].general < 0; }
-  template <int C>
+  template <int C, bool Weight = false>
   void sumPair(int p, int q, const std::array<Field, C>& fields, double* outP, double* outQ);
   void velocityPair(int p, int q, double* outP, double* outQ) const;
   // Adds dF * w * scale to F{X,Y,Z} in marker p's local slots.
@@ -212,10 +215,11 @@ class Stencils {
 
 // ---- inline loops (the hot part of the forcing) ----
 
-template <int C>
+template <int C, bool Weight>
 void Stencils::sum(int p, const std::array<Field, C>& fields, double* out) {
+  constexpr int W = Weight ? 1 : 0, N = C + W;
   const Marker& m = markers_[p];
-  double acc[C][4] = {};
+  double acc[N][4] = {};
   const double* phx = m.phi.data();
   const double* phy = m.phi.data() + 4;
   const double* phz = m.phi.data() + 8;
@@ -225,15 +229,16 @@ void Stencils::sum(int p, const std::array<Field, C>& fields, double* out) {
     const double* f[C];
     for (int c = 0; c < C; ++c) f[c] = fieldPtr(fields[c]);
     const simd::v4 px = simd::load(phx);
-    simd::v4 vacc[C];
-    for (int c = 0; c < C; ++c) vacc[c] = simd::v4{0, 0, 0, 0};
+    simd::v4 vacc[N];
+    for (int c = 0; c < N; ++c) vacc[c] = simd::v4{0, 0, 0, 0};
     forRows([&](int jy, int jz) {
       const double wyz = phy[jy] * phz[jz];
       const simd::v4 w = px * wyz;
       const int row = m.row[jy + 4 * jz];
-      for (int c = 0; c < C; ++c) vacc[c] += w * simd::load(f[c] + row);
+      if constexpr (Weight) vacc[0] += w;
+      for (int c = 0; c < C; ++c) vacc[W + c] += w * simd::load(f[c] + row);
     });
-    for (int c = 0; c < C; ++c)
+    for (int c = 0; c < N; ++c)
       for (int j = 0; j < 4; ++j) acc[c][j] = vacc[c][j];
   } else {
     const std::size_t g = std::size_t(m.general) * kSlots;
@@ -241,19 +246,22 @@ void Stencils::sum(int p, const std::array<Field, C>& fields, double* out) {
       const int i = gIndex_[g + k];
       if (i < 0) continue;
       const double w = gWeight_[g + k];
-      for (int c = 0; c < C; ++c) acc[c][k & 3] += w * fieldPtr(fields[c])[i];
+      if constexpr (Weight) acc[0][k & 3] += w;
+      for (int c = 0; c < C; ++c) acc[W + c][k & 3] += w * fieldPtr(fields[c])[i];
     }
   }
-  for (int c = 0; c < C; ++c) out[c] = (acc[c][0] + acc[c][1]) + (acc[c][2] + acc[c][3]);
+  for (int c = 0; c < N; ++c) out[c] = (acc[c][0] + acc[c][1]) + (acc[c][2] + acc[c][3]);
 }
 
-template <int C>
+template <int C, bool Weight>
 void Stencils::slotProducts(int p, const std::array<Field, C>& fields, double* out) {
+  constexpr int W = Weight ? 1 : 0, N = C + W;
   const Marker& m = markers_[p];
   const std::size_t g = std::size_t(m.general) * kSlots;
   for (int k = 0; k < kSlots; ++k) {
     const int i = gIndex_[g + k];
-    for (int c = 0; c < C; ++c) out[k * C + c] = i < 0 ? 0.0 : gWeight_[g + k] * fieldPtr(fields[c])[i];
+    if constexpr (Weight) out[k * N] = i < 0 ? 0.0 : gWeight_[g + k];
+    for (int c = 0; c < C; ++c) out[k * N + W + c] = i < 0 ? 0.0 : gWeight_[g + k] * fieldPtr(fields[c])[i];
   }
 }
 
@@ -293,25 +301,30 @@ inline void Stencils::velocity(int p, double* out) const {
   for (int c = 0; c < 3; ++c) out[c] = (acc[c][0] + acc[c][1]) + (acc[c][2] + acc[c][3]);
 }
 
-template <int C>
+template <int C, bool Weight>
 void Stencils::sumPair(int p, int q, const std::array<Field, C>& fields, double* outP, double* outQ) {
+  constexpr int W = Weight ? 1 : 0, N = C + W;
   const Marker& a = markers_[p];
   const Marker& b = markers_[q];
   const double* f[C];
   for (int c = 0; c < C; ++c) f[c] = fieldPtr(fields[c]);
   const simd::v4 pa = simd::load(a.phi.data()), pb = simd::load(b.phi.data());
-  simd::v4 va[C], vb[C];
-  for (int c = 0; c < C; ++c) va[c] = vb[c] = simd::v4{0, 0, 0, 0};
+  simd::v4 va[N], vb[N];
+  for (int c = 0; c < N; ++c) va[c] = vb[c] = simd::v4{0, 0, 0, 0};
   forRows([&](int jy, int jz) {
     const simd::v4 wa = pa * (a.phi[4 + jy] * a.phi[8 + jz]);
     const simd::v4 wb = pb * (b.phi[4 + jy] * b.phi[8 + jz]);
     const int ia = a.row[jy + 4 * jz], ib = b.row[jy + 4 * jz];
+    if constexpr (Weight) {
+      va[0] += wa;
+      vb[0] += wb;
+    }
     for (int c = 0; c < C; ++c) {
-      va[c] += wa * simd::load(f[c] + ia);
-      vb[c] += wb * simd::load(f[c] + ib);
+      va[W + c] += wa * simd::load(f[c] + ia);
+      vb[W + c] += wb * simd::load(f[c] + ib);
     }
   });
-  for (int c = 0; c < C; ++c) {
+  for (int c = 0; c < N; ++c) {
     outP[c] = (va[c][0] + va[c][1]) + (va[c][2] + va[c][3]);
     outQ[c] = (vb[c][0] + vb[c][1]) + (vb[c][2] + vb[c][3]);
   }

@@ -77,9 +77,13 @@ TEST(Bench, ForcingAgainstFluidStep) {
   // moving, entering new cells; both parities) to compare two builds bitwise
   // (=2: withdraw(); apply() and plain steps instead of reapplyDeferred() and
   // steps with the forcing's hooks; =3: reapply() and plain steps; =4:
-  // reapply() and hooked steps).
+  // reapply() and hooked steps; =5: as 1, the slip not measured).
   if (std::getenv("IBM_BENCH_CHECK")) {
-    const int mode = std::atoi(std::getenv("IBM_BENCH_CHECK"));
+    int mode = std::atoi(std::getenv("IBM_BENCH_CHECK"));
+    if (mode == 5) {  // =5: as 1 without the slip pass (the forces must not change)
+      forcing.measureSlip(false);
+      mode = 1;
+    }
     std::uint64_t h = 1469598103934665603ull;
     for (int t = 0; t < 6; ++t) {
       if (t == 2) for (auto& x : markers.position) x[0] += 1e-7;
@@ -144,7 +148,11 @@ TEST(Bench, ForcingAgainstFluidStep) {
     return;
   }
   double best = 1e9, bestHooked = 1e9, bestInHook = 1e9, bestIb = 1e9, bestIbPlain = 1e9, bestIb2 = 1e9, bestMoving = 1e9,
-         bestCrossing = 1e9;
+         bestCrossing = 1e9, bestIbSlip = 1e9;
+  // A run measures the slip left after the iterations only for the steps it
+  // reports (coupling: the last step of a window), so the timings below
+  // leave it out, except "fixed, slip measured".
+  forcing.measureSlip(false);
   // No body force here, so withdrawing the last IB force replaces the
   // clearForces() sweep (ibm/forcing.hpp).
   // deferred: the write-back waits for the next (hooked) step.
@@ -179,6 +187,10 @@ TEST(Bench, ForcingAgainstFluidStep) {
     timeIb(markers, bestMoving, true);
     timeStep(true);
     timeIb(markers, bestIb, true);  // fixed: stencils reused
+    forcing.measureSlip(true);
+    timeStep(true);
+    timeIb(markers, bestIbSlip, true);  // the same with the slip report
+    forcing.measureSlip(false);
     forcing.flush(fluid);           // the plain step needs the force arrays written
     timeStep(false);
     timeIb(markers, bestIbPlain, false);  // fixed, after a plain step
@@ -195,12 +207,13 @@ TEST(Bench, ForcingAgainstFluidStep) {
     std::printf("%ld cells, %d markers, %s: fluid step %.2f ms, with the forcing's hooks %.2f ms (in the hooks %.2f ms; "
                 "the IB share below is against the faster step); "
                 "IB (3 iterations, hooks included) fixed %.2f ms = %.1f %%, moving within cells %.2f ms = %.1f %%, "
-                "entering new cells %.2f ms = %.1f %%; fixed after a plain step (no hooks) %.2f ms = %.1f %%; "
+                "entering new cells %.2f ms = %.1f %%; fixed with the slip measured %.2f ms = %.1f %%; "
+                "fixed after a plain step (no hooks) %.2f ms = %.1f %%; "
                 "%d markers rebuilt %.2f ms (x%.2f for x4 markers)\n",
                 domain.allocatedCells(), markers.size(), ibm::toString(*kernel), 1e3 * plainStep, 1e3 * bestHooked,
                 1e3 * bestInHook, 1e3 * (bestIb + hook), 100 * (bestIb + hook) / best, 1e3 * (bestMoving + hook),
                 100 * (bestMoving + hook) / best, 1e3 * (bestCrossing + hook), 100 * (bestCrossing + hook) / best,
-                1e3 * bestIbPlain, 100 * bestIbPlain / best, twice.size(), 1e3 * bestIb2, bestIb2 / bestCrossing);
+                1e3 * (bestIbSlip + hook), 100 * (bestIbSlip + hook) / best, 1e3 * bestIbPlain, 100 * bestIbPlain / best, twice.size(), 1e3 * bestIb2, bestIb2 / bestCrossing);
   RecordProperty("ib_fraction", std::to_string((bestMoving + hook) / best));
   // Issue 5 asks at most 10 % of a fluid step; reported, not asserted: the
   // measured ratio is above it (see ibm/README). Binning must stay linear:
