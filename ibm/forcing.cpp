@@ -490,13 +490,38 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
                              std::to_string(markers.position[bad][0]) + ", " + std::to_string(markers.position[bad][1]) +
                              ", " + std::to_string(markers.position[bad][2]) +
                              ") has no fluid cell in its support at step " + std::to_string(fluid.time()));
-  for (int p = 0; p < np; ++p) {
-    if (!stencils_.computes(p)) continue;
-    const double* r = &first_[std::size_t(p) * 5];
-    W_[p] = r[0];
-    scale_[p] = markers.area[p] / r[0];  // the spread's factor, once per step instead of once per iteration
-    rhoM_[p] = r[1] / r[0];
-    uM_[p] = {r[2] / r[0], r[3] / r[0], r[4] / r[0]};
+  // Four markers at a time where all four are computed here: the five
+  // divisions per marker were a chain of scalar divisions (lane-wise IEEE,
+  // so the same quotients).
+  auto computed4 = [&](int p) {
+    return p + 4 <= np && stencils_.computes(p) && stencils_.computes(p + 1) && stencils_.computes(p + 2) &&
+           stencils_.computes(p + 3);
+  };
+  for (int p = 0; p < np;) {
+    if (computed4(p)) {
+      simd::v4 r[5], area;
+      for (int l = 0; l < 4; ++l) {
+        for (int k = 0; k < 5; ++k) r[k][l] = first_[std::size_t(p + l) * 5 + k];
+        area[l] = markers.area[p + l];
+      }
+      const simd::v4 scale = area / r[0], rho = r[1] / r[0], ux = r[2] / r[0], uy = r[3] / r[0], uz = r[4] / r[0];
+      for (int l = 0; l < 4; ++l) {
+        W_[p + l] = r[0][l];
+        scale_[p + l] = scale[l];
+        rhoM_[p + l] = rho[l];
+        uM_[p + l] = {ux[l], uy[l], uz[l]};
+      }
+      p += 4;
+      continue;
+    }
+    if (stencils_.computes(p)) {
+      const double* r = &first_[std::size_t(p) * 5];
+      W_[p] = r[0];
+      scale_[p] = markers.area[p] / r[0];  // the spread's factor, once per step instead of once per iteration
+      rhoM_[p] = r[1] / r[0];
+      uM_[p] = {r[2] / r[0], r[3] / r[0], r[4] / r[0]};
+    }
+    ++p;
   }
   // Per marker, gathered from its owner at the end: force (3), slip before, slip after.
   gather_.assign(std::size_t(np) * 5, 0.0);
@@ -523,9 +548,23 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
   for (int it = 0; it < params_.iterations; ++it) {
     if (it > 0) {
       interpolateVelocity(result_, comm);
-      for (int p = 0; p < np; ++p)
+      for (int p = 0; p < np;) {
+        if (computed4(p)) {  // as above
+          simd::v4 u[3], w;
+          for (int l = 0; l < 4; ++l) {
+            for (int d = 0; d < 3; ++d)
+              u[d][l] = first_[std::size_t(p + l) * 5 + 2 + d] + result_[std::size_t(p + l) * 3 + d];
+            w[l] = W_[p + l];
+          }
+          for (int d = 0; d < 3; ++d) u[d] /= w;
+          for (int l = 0; l < 4; ++l) uM_[p + l] = {u[0][l], u[1][l], u[2][l]};
+          p += 4;
+          continue;
+        }
         if (stencils_.computes(p))
           for (int d = 0; d < 3; ++d) uM_[p][d] = (first_[std::size_t(p) * 5 + 2 + d] + result_[std::size_t(p) * 3 + d]) / W_[p];
+        ++p;
+      }
     }
     // Spread in marker order: every rank adds to a cell in the same order.
     for (int p = 0; p < np; ++p) {

@@ -108,11 +108,10 @@ class Forcing {
   typename lbm::Fluid<L, Real>::StepHooks stepHooks(lbm::Fluid<L, Real>& fluid);
   void forgetMoments() { early_.fluid = nullptr; }
   // Whether apply() and reapply*() measure the slip left after the k
-  // iterations (slipMax, slipRms; on by default). It takes one velocity pass
-  // more than the forcing needs (about a tenth of the IB time in the bench,
-  // 3 iterations), so
-  // a run steps with it off and turns it on for the steps it reports (the
-  // marker and cell forces are the same either way).
+  // iterations (slipMax, slipRms; on by default). It takes one velocity
+  // pass more than the forcing needs (about a tenth of the IB time in the
+  // bench, 3 iterations), so a run steps with it off and turns it on for the
+  // steps it reports (the marker and cell forces are the same either way).
   void measureSlip(bool on) { measureSlip_ = on; }
   // Rows of touched cells whose moments the last apply() took from the hook.
   long momentsTaken() const { return momentsTaken_; }

@@ -111,6 +111,10 @@ TEST(Bench, ForcingAgainstFluidStep) {
       for (const auto& f : markers.force) std::printf("%.17g %.17g %.17g\n", f[0], f[1], f[2]);
     return;
   }
+  // A run measures the slip left after the iterations only for the steps it
+  // reports (coupling: the last step of a window), so the timings below
+  // (and the profile) leave it out, except "fixed with the slip measured".
+  forcing.measureSlip(false);
   // IBM_BENCH_PROFILE=N: only N fixed-marker IB steps (for perf record);
   // IBM_BENCH_SHIFT=s moves the markers by +-s in x before each.
   // IBM_BENCH_STEPS=1: a plain step, an IB step, a step with the moments
@@ -149,10 +153,6 @@ TEST(Bench, ForcingAgainstFluidStep) {
   }
   double best = 1e9, bestHooked = 1e9, bestInHook = 1e9, bestIb = 1e9, bestIbPlain = 1e9, bestIb2 = 1e9, bestMoving = 1e9,
          bestCrossing = 1e9, bestIbSlip = 1e9;
-  // A run measures the slip left after the iterations only for the steps it
-  // reports (coupling: the last step of a window), so the timings below
-  // leave it out, except "fixed, slip measured".
-  forcing.measureSlip(false);
   // No body force here, so withdrawing the last IB force replaces the
   // clearForces() sweep (ibm/forcing.hpp).
   // deferred: the write-back waits for the next (hooked) step.
