@@ -68,9 +68,15 @@ template <class Body, int... I>
   (body.template operator()<I>(), ...);
 }
 
-template <class L, class Real, bool OddNext>
+// Part -1: all populations. A row next to a block's y or z face (see
+// faceMask) is summed in two parts, the same on every path: Part 0 starts
+// the sums with the populations whose bit in `deferred` is 0 (final once
+// the planes around the row are swept: taken during the step), Part 1 adds
+// the others (from the ghost layer, final after the step's exchange) to
+// the stored partial sums.
+template <class L, class Real, bool OddNext, int Part = -1>
 void rowSums(const lbm::Block<Real>& b, const lbm::BlockShape& shape, std::ptrdiff_t idx, int len, double* jx_,
-             double* jy_, double* jz_, double* rho) {
+             double* jy_, double* jz_, double* rho, std::uint32_t deferred = 0) {
   const std::size_t cells = shape.cells;
   auto pop = [&]<int i>(int x) __attribute__((always_inline)) {
     return OddNext ? b.pop(L::opposite[i], cells) + (idx + x - lbm::linkOffset<L>(shape, i)) : b.pop(i, cells) + idx + x;
@@ -80,7 +86,17 @@ void rowSums(const lbm::Block<Real>& b, const lbm::BlockShape& shape, std::ptrdi
   // and are not stored.
   auto chunk = [&](int x, int n) __attribute__((always_inline)) {
     simd::v4 r = {1, 1, 1, 1}, jx = {0, 0, 0, 0}, jy = jx, jz = jx;
+    if constexpr (Part == 1) {
+      for (int l = 0; l < n; ++l) {
+        r[l] = rho[x + l];
+        jx[l] = jx_[x + l];
+        jy[l] = jy_[x + l];
+        jz[l] = jz_[x + l];
+      }
+    }
     auto add = [&]<int i>() __attribute__((always_inline)) {
+      if constexpr (Part >= 0)
+        if (((deferred >> i) & 1u) != unsigned(Part)) return;
       const simd::v4 v = load4(pop.template operator()<i>(x));
       constexpr int cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
       r += v;
@@ -109,6 +125,25 @@ void rowSums(const lbm::Block<Real>& b, const lbm::BlockShape& shape, std::ptrdi
   int x = 0;
   for (; x + 4 <= len; x += 4) chunk(x, 4);
   if (x < len) chunk(x, len - x);
+}
+
+// The populations of a row's cells that come from the ghost layer (source
+// x - c_i outside the block), if the row touches the block's y or z faces
+// only (x inside 2..n-1, the same set for all its cells) and is interior;
+// 0 for any other row (summed in one part as before).
+template <class L>
+std::uint32_t faceMask(const lbm::BlockShape& shape, const Stencils::Row& row) {
+  if (!row.interior || row.awayFromFaces) return 0;
+  const int n = shape.n;
+  const std::ptrdiff_t r = row.index - lbm::BlockShape::kLead;
+  const int z = int(r / shape.planeStride), y = int(r % shape.planeStride / shape.rowStride);
+  const int x0 = int(r % shape.rowStride);
+  if (x0 < 2 || x0 + row.length - 1 > n - 1) return 0;
+  auto outside = [n](int v) { return v < 1 || v > n; };
+  std::uint32_t m = 0;
+  for (int i = 0; i < L::Q; ++i)
+    if (outside(y - L::c[i][1]) || outside(z - L::c[i][2])) m |= 1u << i;
+  return m;
 }
 
 // In place: the momentum in ux, uy, uz becomes u = (j + F / 2) / rho, and
@@ -242,6 +277,7 @@ void Forcing<L, Real>::loadMoments(lbm::Fluid<L, Real>& fluid, bool restored) {
   // The sums of the rows stepHooks took in the last step, if they hold.
   const bool useEarly = early_.fluid == &fluid && early_.time == fluid.time() && early_.layout == stencils_.layout() &&
                         early_.taken.size() == rows.size();
+  updateFaceMasks(shape);
   early_.fluid = nullptr;  // the fields are overwritten now: once only
   momentsTaken_ = 0;
   if (useEarly)
@@ -254,7 +290,17 @@ void Forcing<L, Real>::loadMoments(lbm::Fluid<L, Real>& fluid, bool restored) {
       const int k = row.compact;
       double *rx = ux + k, *ry = uy + k, *rz = uz + k, *rr = rho + k, *r2 = rinv2 + k;
       const std::size_t n = shape.cells;
-      if (!(useEarly && early_.taken[q])) {
+      const std::uint32_t m = faceMasks_[q];
+      const bool taken = useEarly && early_.taken[q];
+      if (m != 0) {  // two parts (see rowSums), the first one unless the hook took it
+        if (oddNext) {
+          if (!taken) rowSums<L, Real, true, 0>(b, shape, row.index, row.length, rx, ry, rz, rr, m);
+          rowSums<L, Real, true, 1>(b, shape, row.index, row.length, rx, ry, rz, rr, m);
+        } else {
+          if (!taken) rowSums<L, Real, false, 0>(b, shape, row.index, row.length, rx, ry, rz, rr, m);
+          rowSums<L, Real, false, 1>(b, shape, row.index, row.length, rx, ry, rz, rr, m);
+        }
+      } else if (!taken) {
         if (oddNext) rowSums<L, Real, true>(b, shape, row.index, row.length, rx, ry, rz, rr);
         else rowSums<L, Real, false>(b, shape, row.index, row.length, rx, ry, rz, rr);
       }
@@ -311,6 +357,7 @@ typename lbm::Fluid<L, Real>::StepHooks Forcing<L, Real>::stepHooks(lbm::Fluid<L
       if (first < last) writeBack(fluid, first, last);
     };
   }
+  updateFaceMasks(fluid.shape());  // (the hooks run in threads)
   early_.fluid = &fluid;
   early_.time = fluid.time() + 1;  // after the step
   early_.layout = stencils_.layout();
@@ -355,7 +402,27 @@ void Forcing<L, Real>::flush(lbm::Fluid<L, Real>& fluid) {
 }
 
 template <class L, class Real>
+void Forcing<L, Real>::updateFaceMasks(const lbm::BlockShape& shape) {
+  if (faceMaskLayout_ == stencils_.layout()) return;
+  faceMaskLayout_ = stencils_.layout();
+  const auto& rows = stencils_.rows();
+  faceMasks_.resize(rows.size());
+  for (std::size_t q = 0; q < rows.size(); ++q) faceMasks_[q] = faceMask<L>(shape, rows[q]);
+}
+
+template <class L, class Real>
 void Forcing<L, Real>::takeMoments(const lbm::Fluid<L, Real>& fluid, int lb, int z, bool oddNext) {
+  // The hook comes for planes 2..n-1; planes 1 and n (next to the ghost
+  // planes) are taken with planes 2 and n-1, once their neighbour planes in
+  // the block are swept (the rest comes from the ghost layer: faceMask).
+  const int n = fluid.shape().n;
+  if (z == 2) takePlane(fluid, lb, 1, oddNext);
+  takePlane(fluid, lb, z, oddNext);
+  if (z == n - 1) takePlane(fluid, lb, n, oddNext);
+}
+
+template <class L, class Real>
+void Forcing<L, Real>::takePlane(const lbm::Fluid<L, Real>& fluid, int lb, int z, bool oddNext) {
   const auto [first, last] = stencils_.planeRows(lb, z);
   if (first == last) return;
   const auto& shape = fluid.shape();
@@ -367,8 +434,14 @@ void Forcing<L, Real>::takeMoments(const lbm::Fluid<L, Real>& fluid, int lb, int
   double* rho = stencils_.field(RHO);
   for (int q = first; q < last; ++q) {
     const auto& row = rows[q];
-    if (!row.awayFromFaces) continue;  // read after the step (ghosts, boundary rules)
     const int k = row.compact;
+    if (const std::uint32_t m = faceMasks_[q]; m != 0) {  // the first part now, the rest after the step
+      if (oddNext) rowSums<L, Real, true, 0>(b, shape, row.index, row.length, ux + k, uy + k, uz + k, rho + k, m);
+      else rowSums<L, Real, false, 0>(b, shape, row.index, row.length, ux + k, uy + k, uz + k, rho + k, m);
+      early_.taken[q] = 1;
+      continue;
+    }
+    if (!row.awayFromFaces) continue;  // read after the step (ghosts, boundary rules)
     if (oddNext) rowSums<L, Real, true>(b, shape, row.index, row.length, ux + k, uy + k, uz + k, rho + k);
     else rowSums<L, Real, false>(b, shape, row.index, row.length, ux + k, uy + k, uz + k, rho + k);
     early_.taken[q] = 1;

@@ -126,6 +126,9 @@ class Forcing {
   void loadMoments(lbm::Fluid<L, Real>& fluid, bool restored);
   // stepHooks' moments for one plane: the population sums of its rows.
   void takeMoments(const lbm::Fluid<L, Real>& fluid, int localBlock, int z, bool oddNext);
+  void takePlane(const lbm::Fluid<L, Real>& fluid, int localBlock, int z, bool oddNext);
+  // faceMasks_ for the current stencil layout.
+  void updateFaceMasks(const lbm::BlockShape& shape);
   // apply() once the stencils are built.
   // defer (restored only): no write-back, pending_ instead.
   ForcingReport forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& markers, bool restored, bool defer);
@@ -159,6 +162,10 @@ class Forcing {
     std::vector<std::uint8_t> taken;  // per stencils_.rows()
   } early_;
   long momentsTaken_ = 0;
+  // Per stencils_.rows(): the ghost-sourced populations of a row next to a
+  // block's y or z face (summed in two parts, forcing.cpp's rowSums), or 0.
+  std::vector<std::uint32_t> faceMasks_;
+  std::uint64_t faceMaskLayout_ = 0;
 };
 
 // Rho and velocity (with the half-shift of the force already in the block's
