@@ -5,6 +5,7 @@
 
 #include <array>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
@@ -67,9 +68,15 @@ template <class Body, int... I>
   (body.template operator()<I>(), ...);
 }
 
-template <class L, class Real, bool OddNext>
+// Part -1: all populations. A row next to a block's y or z face (see
+// faceMask) is summed in two parts, the same on every path: Part 0 starts
+// the sums with the populations whose bit in `deferred` is 0 (final once
+// the planes around the row are swept: taken during the step), Part 1 adds
+// the others (from the ghost layer, final after the step's exchange) to
+// the stored partial sums.
+template <class L, class Real, bool OddNext, int Part = -1>
 void rowSums(const lbm::Block<Real>& b, const lbm::BlockShape& shape, std::ptrdiff_t idx, int len, double* jx_,
-             double* jy_, double* jz_, double* rho) {
+             double* jy_, double* jz_, double* rho, std::uint32_t deferred = 0) {
   const std::size_t cells = shape.cells;
   auto pop = [&]<int i>(int x) __attribute__((always_inline)) {
     return OddNext ? b.pop(L::opposite[i], cells) + (idx + x - lbm::linkOffset<L>(shape, i)) : b.pop(i, cells) + idx + x;
@@ -79,7 +86,17 @@ void rowSums(const lbm::Block<Real>& b, const lbm::BlockShape& shape, std::ptrdi
   // and are not stored.
   auto chunk = [&](int x, int n) __attribute__((always_inline)) {
     simd::v4 r = {1, 1, 1, 1}, jx = {0, 0, 0, 0}, jy = jx, jz = jx;
+    if constexpr (Part == 1) {
+      for (int l = 0; l < n; ++l) {
+        r[l] = rho[x + l];
+        jx[l] = jx_[x + l];
+        jy[l] = jy_[x + l];
+        jz[l] = jz_[x + l];
+      }
+    }
     auto add = [&]<int i>() __attribute__((always_inline)) {
+      if constexpr (Part >= 0)
+        if (((deferred >> i) & 1u) != unsigned(Part)) return;
       const simd::v4 v = load4(pop.template operator()<i>(x));
       constexpr int cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
       r += v;
@@ -108,6 +125,25 @@ void rowSums(const lbm::Block<Real>& b, const lbm::BlockShape& shape, std::ptrdi
   int x = 0;
   for (; x + 4 <= len; x += 4) chunk(x, 4);
   if (x < len) chunk(x, len - x);
+}
+
+// The populations of a row's cells that come from the ghost layer (source
+// x - c_i outside the block), if the row touches the block's y or z faces
+// only (x inside 2..n-1, the same set for all its cells) and is interior;
+// 0 for any other row (summed in one part as before).
+template <class L>
+std::uint32_t faceMask(const lbm::BlockShape& shape, const Stencils::Row& row) {
+  if (!row.interior || row.awayFromFaces) return 0;
+  const int n = shape.n;
+  const std::ptrdiff_t r = row.index - lbm::BlockShape::kLead;
+  const int z = int(r / shape.planeStride), y = int(r % shape.planeStride / shape.rowStride);
+  const int x0 = int(r % shape.rowStride);
+  if (x0 < 2 || x0 + row.length - 1 > n - 1) return 0;
+  auto outside = [n](int v) { return v < 1 || v > n; };
+  std::uint32_t m = 0;
+  for (int i = 0; i < L::Q; ++i)
+    if (outside(y - L::c[i][1]) || outside(z - L::c[i][2])) m |= 1u << i;
+  return m;
 }
 
 // In place: the momentum in ux, uy, uz becomes u = (j + F / 2) / rho, and
@@ -241,6 +277,7 @@ void Forcing<L, Real>::loadMoments(lbm::Fluid<L, Real>& fluid, bool restored) {
   // The sums of the rows stepHooks took in the last step, if they hold.
   const bool useEarly = early_.fluid == &fluid && early_.time == fluid.time() && early_.layout == stencils_.layout() &&
                         early_.taken.size() == rows.size();
+  updateFaceMasks(shape);
   early_.fluid = nullptr;  // the fields are overwritten now: once only
   momentsTaken_ = 0;
   if (useEarly)
@@ -253,7 +290,17 @@ void Forcing<L, Real>::loadMoments(lbm::Fluid<L, Real>& fluid, bool restored) {
       const int k = row.compact;
       double *rx = ux + k, *ry = uy + k, *rz = uz + k, *rr = rho + k, *r2 = rinv2 + k;
       const std::size_t n = shape.cells;
-      if (!(useEarly && early_.taken[q])) {
+      const std::uint32_t m = faceMasks_[q];
+      const bool taken = useEarly && early_.taken[q];
+      if (m != 0) {  // two parts (see rowSums), the first one unless the hook took it
+        if (oddNext) {
+          if (!taken) rowSums<L, Real, true, 0>(b, shape, row.index, row.length, rx, ry, rz, rr, m);
+          rowSums<L, Real, true, 1>(b, shape, row.index, row.length, rx, ry, rz, rr, m);
+        } else {
+          if (!taken) rowSums<L, Real, false, 0>(b, shape, row.index, row.length, rx, ry, rz, rr, m);
+          rowSums<L, Real, false, 1>(b, shape, row.index, row.length, rx, ry, rz, rr, m);
+        }
+      } else if (!taken) {
         if (oddNext) rowSums<L, Real, true>(b, shape, row.index, row.length, rx, ry, rz, rr);
         else rowSums<L, Real, false>(b, shape, row.index, row.length, rx, ry, rz, rr);
       }
@@ -310,6 +357,7 @@ typename lbm::Fluid<L, Real>::StepHooks Forcing<L, Real>::stepHooks(lbm::Fluid<L
       if (first < last) writeBack(fluid, first, last);
     };
   }
+  updateFaceMasks(fluid.shape());  // (the hooks run in threads)
   early_.fluid = &fluid;
   early_.time = fluid.time() + 1;  // after the step
   early_.layout = stencils_.layout();
@@ -354,7 +402,27 @@ void Forcing<L, Real>::flush(lbm::Fluid<L, Real>& fluid) {
 }
 
 template <class L, class Real>
+void Forcing<L, Real>::updateFaceMasks(const lbm::BlockShape& shape) {
+  if (faceMaskLayout_ == stencils_.layout()) return;
+  faceMaskLayout_ = stencils_.layout();
+  const auto& rows = stencils_.rows();
+  faceMasks_.resize(rows.size());
+  for (std::size_t q = 0; q < rows.size(); ++q) faceMasks_[q] = faceMask<L>(shape, rows[q]);
+}
+
+template <class L, class Real>
 void Forcing<L, Real>::takeMoments(const lbm::Fluid<L, Real>& fluid, int lb, int z, bool oddNext) {
+  // The hook comes for planes 2..n-1; planes 1 and n (next to the ghost
+  // planes) are taken with planes 2 and n-1, once their neighbour planes in
+  // the block are swept (the rest comes from the ghost layer: faceMask).
+  const int n = fluid.shape().n;
+  if (z == 2) takePlane(fluid, lb, 1, oddNext);
+  takePlane(fluid, lb, z, oddNext);
+  if (z == n - 1) takePlane(fluid, lb, n, oddNext);
+}
+
+template <class L, class Real>
+void Forcing<L, Real>::takePlane(const lbm::Fluid<L, Real>& fluid, int lb, int z, bool oddNext) {
   const auto [first, last] = stencils_.planeRows(lb, z);
   if (first == last) return;
   const auto& shape = fluid.shape();
@@ -366,8 +434,14 @@ void Forcing<L, Real>::takeMoments(const lbm::Fluid<L, Real>& fluid, int lb, int
   double* rho = stencils_.field(RHO);
   for (int q = first; q < last; ++q) {
     const auto& row = rows[q];
-    if (!row.awayFromFaces) continue;  // read after the step (ghosts, boundary rules)
     const int k = row.compact;
+    if (const std::uint32_t m = faceMasks_[q]; m != 0) {  // the first part now, the rest after the step
+      if (oddNext) rowSums<L, Real, true, 0>(b, shape, row.index, row.length, ux + k, uy + k, uz + k, rho + k, m);
+      else rowSums<L, Real, false, 0>(b, shape, row.index, row.length, ux + k, uy + k, uz + k, rho + k, m);
+      early_.taken[q] = 1;
+      continue;
+    }
+    if (!row.awayFromFaces) continue;  // read after the step (ghosts, boundary rules)
     if (oddNext) rowSums<L, Real, true>(b, shape, row.index, row.length, ux + k, uy + k, uz + k, rho + k);
     else rowSums<L, Real, false>(b, shape, row.index, row.length, ux + k, uy + k, uz + k, rho + k);
     early_.taken[q] = 1;
@@ -375,33 +449,34 @@ void Forcing<L, Real>::takeMoments(const lbm::Fluid<L, Real>& fluid, int lb, int
 }
 
 template <class L, class Real>
-template <int C>
+template <int C, bool Weight>
 void Forcing<L, Real>::interpolate(const std::array<Field, C>& fields, std::vector<double>& out, MPI_Comm comm) {
+  constexpr int N = C + (Weight ? 1 : 0);  // sums per marker
   const int np = stencils_.points();
-  out.resize(std::size_t(np) * C);
+  out.resize(std::size_t(np) * N);
   // Markers two at a time where both are fast (see Stencils::sumPair).
   auto alone = [&](int p) { return stencils_.computes(p) && stencils_.marker(p).split < 0; };
 #pragma omp parallel for schedule(static)
   for (int pp = 0; pp < (np + 1) / 2; ++pp) {
     const int p = 2 * pp, q = p + 1;
     if (q < np && alone(p) && alone(q) && stencils_.fast(p) && stencils_.fast(q)) {
-      stencils_.sumPair<C>(p, q, fields, &out[std::size_t(p) * C], &out[std::size_t(q) * C]);
+      stencils_.sumPair<C, Weight>(p, q, fields, &out[std::size_t(p) * N], &out[std::size_t(q) * N]);
       continue;
     }
-    if (alone(p)) stencils_.sum<C>(p, fields, &out[std::size_t(p) * C]);
-    if (q < np && alone(q)) stencils_.sum<C>(q, fields, &out[std::size_t(q) * C]);
+    if (alone(p)) stencils_.sum<C, Weight>(p, fields, &out[std::size_t(p) * N]);
+    if (q < np && alone(q)) stencils_.sum<C, Weight>(q, fields, &out[std::size_t(q) * N]);
   }
   // Split markers: slot products reduced one by one, then summed in the
   // canonical order (see stencils.hpp); only their slots travel.
   const auto& split = stencils_.splitMarkers();
   if (split.empty()) return;
-  const std::size_t per = std::size_t(Stencils::kSlots) * C;
+  const std::size_t per = std::size_t(Stencils::kSlots) * N;
   splitBuf_.assign(split.size() * per, 0.0);
   for (std::size_t i = 0; i < split.size(); ++i)
-    if (stencils_.computes(split[i])) stencils_.slotProducts<C>(split[i], fields, &splitBuf_[i * per]);
+    if (stencils_.computes(split[i])) stencils_.slotProducts<C, Weight>(split[i], fields, &splitBuf_[i * per]);
   MPI_Allreduce(MPI_IN_PLACE, splitBuf_.data(), int(splitBuf_.size()), MPI_DOUBLE, MPI_SUM, comm);
   for (std::size_t i = 0; i < split.size(); ++i)
-    Stencils::canonicalSum<C>(&splitBuf_[i * per], &out[std::size_t(split[i]) * C]);
+    Stencils::canonicalSum<N>(&splitBuf_[i * per], &out[std::size_t(split[i]) * N]);
 }
 
 template <class L, class Real>
@@ -474,7 +549,7 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
   loadMoments(fluid, restored);
 
   // First pass also gives each marker its fluid weight W and density.
-  interpolate<5>({ONE, RHO, UX, UY, UZ}, first_, comm);
+  interpolate<4, true>({RHO, UX, UY, UZ}, first_, comm);
   W_.assign(np, 0.0);
   scale_.assign(np, 0.0);
   rhoM_.assign(np, 0.0);
@@ -488,13 +563,38 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
                              std::to_string(markers.position[bad][0]) + ", " + std::to_string(markers.position[bad][1]) +
                              ", " + std::to_string(markers.position[bad][2]) +
                              ") has no fluid cell in its support at step " + std::to_string(fluid.time()));
-  for (int p = 0; p < np; ++p) {
-    if (!stencils_.computes(p)) continue;
-    const double* r = &first_[std::size_t(p) * 5];
-    W_[p] = r[0];
-    scale_[p] = markers.area[p] / r[0];  // the spread's factor, once per step instead of once per iteration
-    rhoM_[p] = r[1] / r[0];
-    uM_[p] = {r[2] / r[0], r[3] / r[0], r[4] / r[0]};
+  // Four markers at a time where all four are computed here: the five
+  // divisions per marker were a chain of scalar divisions (lane-wise IEEE,
+  // so the same quotients).
+  auto computed4 = [&](int p) {
+    return p + 4 <= np && stencils_.computes(p) && stencils_.computes(p + 1) && stencils_.computes(p + 2) &&
+           stencils_.computes(p + 3);
+  };
+  for (int p = 0; p < np;) {
+    if (computed4(p)) {
+      simd::v4 r[5], area;
+      for (int l = 0; l < 4; ++l) {
+        for (int k = 0; k < 5; ++k) r[k][l] = first_[std::size_t(p + l) * 5 + k];
+        area[l] = markers.area[p + l];
+      }
+      const simd::v4 scale = area / r[0], rho = r[1] / r[0], ux = r[2] / r[0], uy = r[3] / r[0], uz = r[4] / r[0];
+      for (int l = 0; l < 4; ++l) {
+        W_[p + l] = r[0][l];
+        scale_[p + l] = scale[l];
+        rhoM_[p + l] = rho[l];
+        uM_[p + l] = {ux[l], uy[l], uz[l]};
+      }
+      p += 4;
+      continue;
+    }
+    if (stencils_.computes(p)) {
+      const double* r = &first_[std::size_t(p) * 5];
+      W_[p] = r[0];
+      scale_[p] = markers.area[p] / r[0];  // the spread's factor, once per step instead of once per iteration
+      rhoM_[p] = r[1] / r[0];
+      uM_[p] = {r[2] / r[0], r[3] / r[0], r[4] / r[0]};
+    }
+    ++p;
   }
   // Per marker, gathered from its owner at the end: force (3), slip before, slip after.
   gather_.assign(std::size_t(np) * 5, 0.0);
@@ -521,9 +621,23 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
   for (int it = 0; it < params_.iterations; ++it) {
     if (it > 0) {
       interpolateVelocity(result_, comm);
-      for (int p = 0; p < np; ++p)
+      for (int p = 0; p < np;) {
+        if (computed4(p)) {  // as above
+          simd::v4 u[3], w;
+          for (int l = 0; l < 4; ++l) {
+            for (int d = 0; d < 3; ++d)
+              u[d][l] = first_[std::size_t(p + l) * 5 + 2 + d] + result_[std::size_t(p + l) * 3 + d];
+            w[l] = W_[p + l];
+          }
+          for (int d = 0; d < 3; ++d) u[d] /= w;
+          for (int l = 0; l < 4; ++l) uM_[p + l] = {u[0][l], u[1][l], u[2][l]};
+          p += 4;
+          continue;
+        }
         if (stencils_.computes(p))
           for (int d = 0; d < 3; ++d) uM_[p][d] = (first_[std::size_t(p) * 5 + 2 + d] + result_[std::size_t(p) * 3 + d]) / W_[p];
+        ++p;
+      }
     }
     // Spread in marker order: every rank adds to a cell in the same order.
     for (int p = 0; p < np; ++p) {
@@ -536,14 +650,18 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
       stencils_.spread(p, dF, scale_[p]);
     }
   }
-  interpolateVelocity(result_, comm);
+  // The slip left after the k iterations takes one more velocity pass; it
+  // serves only the report, so it is skipped when not asked for.
+  const bool slipAfter = measureSlip_;
+  if (slipAfter) interpolateVelocity(result_, comm);
   for (int p = 0; p < np; ++p) {
     if (stencils_.marker(p).owner != rank) continue;
-    for (int d = 0; d < 3; ++d) uM_[p][d] = (first_[std::size_t(p) * 5 + 2 + d] + result_[std::size_t(p) * 3 + d]) / W_[p];
     double* g = &gather_[std::size_t(p) * 5];
     g[0] = force_[p][0];
     g[1] = force_[p][1];
     g[2] = force_[p][2];
+    if (!slipAfter) continue;
+    for (int d = 0; d < 3; ++d) uM_[p][d] = (first_[std::size_t(p) * 5 + 2 + d] + result_[std::size_t(p) * 3 + d]) / W_[p];
     g[4] = slip(p);
   }
   for (int p = 0; p < np; ++p)  // non-owners of split markers send zeros
@@ -562,6 +680,7 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
     for (int d = 0; d < 3; ++d) rep.lagrangianForce[d] += g[d] * markers.area[p];
   }
   rep.slipRms = np > 0 ? std::sqrt(sum2 / np) : 0;
+  if (!slipAfter) rep.slipMax = rep.slipRms = std::numeric_limits<double>::quiet_NaN();
 
   const std::size_t cells = fluid.shape().cells;
   std::array<double, 3> local{0, 0, 0};
