@@ -21,6 +21,7 @@
 #include "lbm/solver/case_fluid.hpp"
 #include "lbm/solver/fluid_solver.hpp"
 #include "lbm/validation/checks.hpp"
+#include "lbm/validation/plane_statistics.hpp"
 #include "lbm/validation/support.hpp"
 
 #include <mpi.h>
@@ -44,38 +45,10 @@ struct Profiles {
   // Study (VELARIUM_ABL_TRACE): the synthetic turbulence 3.5 cells behind the
   // inlet (VELARIUM_ABL_X0 picks another plane), over one period of its frozen
   // box: sigma_i / u_ref and the integral length scale (m) of each component,
-  // from the rows above the first cell and below the top one.
+  // over rows 3 .. H-4 (the ground's and the top's first cells depart from
+  // the inlet's mean), about the inflow's mean.
   std::array<double, 3> intensity{}, lengthScale{};
   long station = 3;  // cells behind the inlet of that plane
-};
-
-// Running sums of the velocity at every (y, z) of one x plane: enough for
-// the variance about each row's mean and for the integral length scale of
-// a signal periodic in time (turbulent_inflow.cpp has the derivation).
-struct PlaneStatistics {
-  int ny = 0, nz = 0;
-  long samples = 0;
-  std::vector<double> sum, sumSq;  // [component][z][y]
-  PlaneStatistics(int ny_, int nz_) : ny(ny_), nz(nz_), sum(3 * std::size_t(ny_) * nz_), sumSq(sum.size()) {}
-  // sigma of component c over rows z0..z1-1 about the mean flow meanOf(z),
-  // and L over the box period (a fraction of the box's length). The mean
-  // must be the inflow's, not the rows' own: those hold part of the field's
-  // streamwise-constant modes, which carry L.
-  template <class Mean>
-  std::pair<double, double> sigmaAndLengthFraction(int c, int z0, int z1, Mean&& meanOf) const {
-    double var = 0, meanSq = 0;
-    for (int z = z0; z < z1; ++z) {
-      const double* s1 = sum.data() + (std::size_t(c) * nz + z) * ny;
-      const double* s2 = sumSq.data() + (std::size_t(c) * nz + z) * ny;
-      const double mean = meanOf(z);
-      for (int y = 0; y < ny; ++y) {
-        const double m = s1[y] / double(samples);
-        var += s2[y] / double(samples) - 2 * mean * m + mean * mean;
-        meanSq += (m - mean) * (m - mean);
-      }
-    }
-    return {std::sqrt(var / double(ny * (z1 - z0))), 0.5 * meanSq / var};
-  }
 };
 
 Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, double uRef, MPI_Comm comm) {
@@ -119,8 +92,6 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
   c.faces[5].type = FaceType::Slip;
 
   const auto solver = makeFluidSolver(c, comm);
-  const auto* caseFluid = dynamic_cast<const CaseFluid<D3Q19, double>*>(solver.get());
-  if (!caseFluid) throw std::logic_error("atmospheric-boundary-layer: expected a D3Q19 double fluid");
   const double uLat = 0.06;
   const long flowThrough = std::lround(Lx / uLat);
   const long warmup = 3 * flowThrough / 2, every = 20;
@@ -129,45 +100,24 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
   // The same box the inlet carries in (case_geometry.cpp), for its period.
   const SyntheticTurbulence box(in.turbulence, Ly, H, dx, uRef);
   const bool study = std::getenv("VELARIUM_ABL_TRACE") != nullptr;
+  const auto* caseFluid = dynamic_cast<const CaseFluid<D3Q19, double>*>(solver.get());
+  if (study && !caseFluid) throw std::logic_error("atmospheric-boundary-layer: expected a D3Q19 double fluid");
   const long period = study ? std::lround(box.boxLength() / uLat) : 0;
-  PlaneStatistics turbulence(Ly, H), imposed(Ly, H);
+  PlaneStatistics turbulence(stations[0], Ly, H), imposed(stations[0], Ly, H);
   std::vector<double> sum(2 * H, 0.0);
   long samples = 0;
   for (long s = 0; s < warmup; ++s) solver->step();
   for (long s = 0; s < std::max(flowThrough, period); ++s) {
     solver->step();
-    if (study && s < period && (warmup + s + 1) % 2 == 0) {  // the inlet plane's turbulence, after even steps (as turbulent-inflow)
-      std::vector<double> local(3 * std::size_t(Ly) * H, 0.0);
-      const auto& fluid = caseFluid->lattice();
-      for (std::size_t lb = 0; lb < fluid.blocks().size(); ++lb) {
-        const auto& b = fluid.blocks()[lb];
-        if (b.coord[0] != stations[0] / n) continue;
-        const auto m = fluid.macroscopic(int(lb));
-        for (int z = 0; z < n; ++z)
-          for (int y = 0; y < n; ++y) {
-            const std::size_t q = (std::size_t(z) * n + y) * n + stations[0] % n;
-            const std::size_t p = std::size_t(b.coord[2] * n + z) * Ly + std::size_t(b.coord[1] * n + y);
-            local[p] = m.ux[q];
-            local[std::size_t(Ly) * H + p] = m.uy[q];
-            local[2 * std::size_t(Ly) * H + p] = m.uz[q];
-          }
-      }
-      MPI_Allreduce(MPI_IN_PLACE, local.data(), int(local.size()), MPI_DOUBLE, MPI_SUM, comm);
-      for (std::size_t i = 0; i < local.size(); ++i) {
-        turbulence.sum[i] += local[i];
-        turbulence.sumSq[i] += local[i] * local[i];
-      }
-      ++turbulence.samples;
+    if (study && s < period && (warmup + s + 1) % 2 == 0) {  // after even steps, as turbulent-inflow
+      turbulence.sample(caseFluid->lattice(), comm);
       // What the inlet imposes at this time, for comparison.
       const double t = double(warmup + s + 1) * *c.unitsInput.dt;
+      std::vector<double> values(3 * std::size_t(Ly) * H);
       for (int k = 0; k < 3; ++k)
         for (int z = 0; z < H; ++z)
-          for (int y = 0; y < Ly; ++y) {
-            const double v = box.fluctuation(k, y, z, t) / uRef * uLat;
-            imposed.sum[(std::size_t(k) * H + z) * Ly + y] += v;
-            imposed.sumSq[(std::size_t(k) * H + z) * Ly + y] += v * v;
-          }
-      ++imposed.samples;
+          for (int y = 0; y < Ly; ++y) values[imposed.index(k, z, y)] = box.fluctuation(k, y, z, t) / uRef * uLat;
+      imposed.add(values);
     }
     if (s >= flowThrough || s % every != 0) continue;
     ++samples;

@@ -15,6 +15,7 @@
 #include "lbm/outflow/sponge_layer.hpp"
 #include "lbm/solver/case_geometry.hpp"
 #include "lbm/validation/checks.hpp"
+#include "lbm/validation/plane_statistics.hpp"
 #include "lbm/validation/support.hpp"
 
 #include <cmath>
@@ -76,9 +77,8 @@ std::vector<io::CheckResult> turbulentInflow(const io::ValidationOptions& option
   const long warmup = 2 * Lx;
   const std::vector<int> planes{0, 3, 8};
   const long samples = period / 2;
-  const std::size_t points = std::size_t(N) * N;
-  const std::size_t perPlane = 3 * points;
-  std::vector<double> sum(planes.size() * perPlane, 0.0), sumSq(planes.size() * perPlane, 0.0);
+  std::vector<PlaneStatistics> stats;
+  for (int plane : planes) stats.emplace_back(plane, N, N);
   // The fluctuation is imposed on the first fluid layer (InletLayer), as the case solver does.
   const InletLayer<D3Q19, double> inlet(fluid, {0});
   auto stepBoth = [&] {
@@ -89,34 +89,10 @@ std::vector<io::CheckResult> turbulentInflow(const io::ValidationOptions& option
     });
   };
   for (long s = 0; s < warmup; ++s) stepBoth();
-  const int n = kBlock;
-  std::vector<double> local(planes.size() * perPlane);
   for (long k = 0; k < samples; ++k) {
     stepBoth();
     stepBoth();
-    std::fill(local.begin(), local.end(), 0.0);
-    for (std::size_t lb = 0; lb < fluid.blocks().size(); ++lb) {
-      const auto& b = fluid.blocks()[lb];
-      for (std::size_t ip = 0; ip < planes.size(); ++ip) {
-        const int plane = planes[ip];
-        if (b.coord[0] != plane / n) continue;
-        const auto m = fluid.macroscopic(int(lb));
-        double* out = local.data() + ip * perPlane;
-        for (int z = 0; z < n; ++z)
-          for (int y = 0; y < n; ++y) {
-            const std::size_t q = (std::size_t(z) * n + y) * n + plane % n;
-            const std::size_t p = std::size_t(b.coord[2] * n + z) * N + std::size_t(b.coord[1] * n + y);
-            out[p] = m.ux[q];
-            out[points + p] = m.uy[q];
-            out[2 * points + p] = m.uz[q];
-          }
-      }
-    }
-    MPI_Allreduce(MPI_IN_PLACE, local.data(), int(local.size()), MPI_DOUBLE, MPI_SUM, options.comm);
-    for (std::size_t i = 0; i < local.size(); ++i) {
-      sum[i] += local[i];
-      sumSq[i] += local[i] * local[i];
-    }
+    for (auto& st : stats) st.sample(fluid, options.comm);
   }
   if (std::getenv("VELARIUM_TI_TRACE")) {
     for (int cpt = 0; cpt < 3; ++cpt) {
@@ -133,23 +109,11 @@ std::vector<io::CheckResult> turbulentInflow(const io::ValidationOptions& option
   std::vector<io::CheckResult> out;
   const char* comp = "uvw";
   for (std::size_t ip = 0; ip < planes.size(); ++ip) {
-    const double* s1 = sum.data() + ip * perPlane;
-    const double* s2 = sumSq.data() + ip * perPlane;
     for (int cpt = 0; cpt < 3; ++cpt) {
-      double mean = 0;
-      for (std::size_t p = 0; p < points; ++p) mean += s1[cpt * points + p];
-      mean /= double(points * samples);
-      // Variance about the plane's mean, and the time means' share of it.
-      double var = 0, meanSq = 0;
-      for (std::size_t p = 0; p < points; ++p) {
-        const double m = s1[cpt * points + p] / double(samples) - mean;
-        var += s2[cpt * points + p] / double(samples) - 2 * mean * s1[cpt * points + p] / double(samples) + mean * mean;
-        meanSq += m * m;
-      }
-      var /= double(points);
-      meanSq /= double(points);
-      const double sigma = std::sqrt(var);
-      const double lengthCells = 0.5 * box.boxLength() * meanSq / var;
+      // About the plane's mean (the inflow is uniform), and the time means' share of it.
+      const double mean = stats[ip].mean(cpt, 0, N);
+      const auto [sigma, fraction] = stats[ip].sigmaAndLengthFraction(cpt, 0, N, [mean](int) { return mean; });
+      const double lengthCells = fraction * box.boxLength();
       const std::string at = std::to_string(planes[ip]) + ".5 cells behind the inlet";
       const std::string tag = std::string(1, comp[cpt]) + ", N=" + std::to_string(N) + ": ";
       if (planes[ip] != 3) {
