@@ -19,12 +19,16 @@ struct KernelConstants {
   Real tau;
   Real lesFactor;   // 18*sqrt(2)*Cs^2
   Real magic;
+  Real omegaBulk;   // rate of the stress trace (regularized), if bulkOwn
+  bool bulkOwn;
   explicit KernelConstants(const CollisionParams& p)
       : omega(Real(1.0 / p.tau)),
         omegaMinus(Real(1.0 / (p.magic / (p.tau - 0.5) + 0.5))),
         tau(Real(p.tau)),
         lesFactor(Real(18.0 * std::sqrt(2.0) * p.smagorinsky * p.smagorinsky)),
-        magic(Real(p.magic)) {}
+        magic(Real(p.magic)),
+        omegaBulk(Real(p.bulkTau > 0 ? 1.0 / p.bulkTau : 0.0)),
+        bulkOwn(p.bulkTau > 0) {}
 };
 
 #define VEL_LANES _Pragma("GCC ivdep") for (int w = 0; w < W; ++w)
@@ -160,9 +164,26 @@ inline __attribute__((always_inline)) void collideChunk(Real (&f)[L::Q][W], cons
       }
     });
   } else {
+    // Own bulk rate: the trace T of Pi^neq (and the isotropic part of the
+    // Guo term's u F + F u) relaxes with omegaBulk instead of om, i.e.
+    // (1 - om) Q:Pi + (om - omegaBulk) (T/3) Q:I with Q:I = |c|^2 - 1 (zero
+    // on the axis links); the forcing term alike with (1 - omega/2).
+    [[maybe_unused]] Real bulk[W];
+    if constexpr (M == CollisionModel::Regularized) {
+      if (k.bulkOwn) {
+        VEL_LANES {
+          Real t = pxx[w] + pyy[w] + pzz[w];
+          if constexpr (Forced) t += ux[w] * Fx[w] + uy[w] * Fy[w] + uz[w] * Fz[w];
+          bulk[w] = Real(1.5) * (om[w] - k.omegaBulk) * t;
+        }
+      } else {
+        VEL_LANES bulk[w] = 0;
+      }
+    }
     staticFor<Q>([&]<int i>() {
       constexpr Real cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
       constexpr Real wi = L::w[i];
+      constexpr Real trace = cx * cx + cy * cy + cz * cz - 1;  // Q_i : I
       VEL_LANES {
         const Real cu = cx * ux[w] + cy * uy[w] + cz * uz[w];
         const Real feq = wi * (drho[w] + rho[w] * (Real(3) * cu + Real(4.5) * cu * cu - usq[w]));
@@ -172,6 +193,7 @@ inline __attribute__((always_inline)) void collideChunk(Real (&f)[L::Q][W], cons
                            (cz * cz - Real(1.0 / 3)) * pzz[w] +
                            Real(2) * ((cx * cy) * pxy[w] + (cx * cz) * pxz[w] + (cy * cz) * pyz[w]);
           v = feq + (Real(1) - om[w]) * Real(4.5) * wi * qpi;
+          if constexpr (trace != 0) v += (wi * trace) * bulk[w];
         } else {
           v = f[i][w] - om[w] * (f[i][w] - feq);
         }

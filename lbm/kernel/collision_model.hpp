@@ -19,6 +19,12 @@ struct CollisionParams {
   double magic = 3.0 / 16.0;     // TRT Lambda = (tau+ - 1/2)(tau- - 1/2)
   bool les = false;              // Smagorinsky eddy viscosity from the local non-equilibrium stress
   double smagorinsky = 0.14;     // C_s
+  // Regularized only: relaxation time of the trace of the non-equilibrium
+  // stress, i.e. a bulk viscosity (2/9)(tauBulk - 1/2) of its own; 0 keeps
+  // the shear tau (the standard model). Why: at tau - 1/2 ~ 1e-7 nothing
+  // damps the lattice's acoustic waves, which then ring across a periodic
+  // or slip-walled span (lbm/validation/README.md, the ABL study).
+  double bulkTau = 0;
 };
 
 }  // namespace velarium::lbm

@@ -58,6 +58,13 @@ void declareFluidSchema(io::Schema& schema) {
       .greaterThan(0);
   f.boolean("les", "Smagorinsky eddy viscosity from the local non-equilibrium stress").defaultValue(false);
   f.real("smagorinsky", "-", "Smagorinsky constant C_s").defaultValue(0.14).atLeast(0).atMost(0.5);
+  f.real("bulk_relaxation_time", "-",
+         "collision regularized: relaxation time, in time steps, of the trace of the non-equilibrium stress, i.e. a "
+         "bulk viscosity (2/9)(t_b - 1/2) dx^2/dt of its own; 1 damps the lattice's slow sound waves (start-up "
+         "pressure waves between ground and top) without touching the shear. Absent: the shear relaxation time, the "
+         "standard model")
+      .greaterThan(0.5)
+      .atMost(2);
   f.choice("les_wall_damping", {"none", "mason_thomson", "van_driest"},
            "les: none keeps the Smagorinsky length C_s dx everywhere; mason_thomson blends it with the mixing length "
            "of the log law, 1/l^n = 1/(C_s dx)^n + 1/(0.41 (d + z0))^n (Mason & Thomson 1992; coarse LES over rough "
@@ -149,6 +156,11 @@ FluidCase readFluidCase(const io::Config& root) {
   c.collision.magic = f.real("trt_magic");
   c.collision.les = f.boolean("les");
   c.collision.smagorinsky = f.real("smagorinsky");
+  if (f.has("bulk_relaxation_time")) {
+    if (c.collision.model != CollisionModel::Regularized)
+      f.fail("bulk_relaxation_time", "is a parameter of collision: regularized; remove it or set that collision");
+    c.collision.bulkTau = f.real("bulk_relaxation_time");
+  }
   const std::string& damping = f.string("les_wall_damping");
   using Law = LesWallDamping::Law;
   c.lesWallDamping.law = damping == "mason_thomson" ? Law::MasonThomson : damping == "van_driest" ? Law::VanDriest : Law::None;

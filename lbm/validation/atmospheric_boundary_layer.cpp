@@ -40,6 +40,9 @@ namespace velarium::lbm::validation {
 
 namespace {
 
+// Integral length scales of the inflow turbulence (m), the same on every grid.
+constexpr std::array<double, 3> kLengthScale{40, 25, 20};
+
 struct Profiles {
   std::vector<double> inlet, outlet;  // m/s, mean u per cell layer
   // Study (VELARIUM_ABL_TRACE): the synthetic turbulence 3.5 cells behind the
@@ -57,6 +60,7 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
   FluidCase c;
   c.collision.model = CollisionModel::Regularized;
   c.collision.les = true;
+  if (std::getenv("VELARIUM_ABL_BULK_TAU")) c.collision.bulkTau = std::atof(std::getenv("VELARIUM_ABL_BULK_TAU"));
   // A study, not a check: VELARIUM_ABL_WALL_DAMPING=1 runs both grounds with
   // the Mason-Thomson damped Smagorinsky length (les/wall_damping_law.hpp).
   if (std::getenv("VELARIUM_ABL_WALL_DAMPING")) c.lesWallDamping.law = LesWallDamping::Law::MasonThomson;
@@ -73,14 +77,15 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
   FaceBoundary& in = c.faces[0];
   in.type = FaceType::Velocity;
   in.velocity = {uRef, 0, 0};
-  in.profile = Profile::Wind;
+  in.profile = std::getenv("VELARIUM_ABL_UNIFORM") ? Profile::Uniform : Profile::Wind;
   in.wind.kind = WindProfileKind::Logarithmic;
   in.wind.roughnessLength = z0;
   in.wind.minimumHeight = 0;
   in.wind.referenceHeight = zRef;
   in.verticalAxis = 2;
   in.turbulence.intensity = {0.10, 0.08, 0.06};
-  in.turbulence.lengthScale = {4 * dx, 2.5 * dx, 2 * dx};
+  if (std::getenv("VELARIUM_ABL_TI")) for (auto& i : in.turbulence.intensity) i *= std::atof(std::getenv("VELARIUM_ABL_TI"));
+  in.turbulence.lengthScale = kLengthScale;
   in.turbulence.seed = 3;
   FaceBoundary& out = c.faces[1];
   out.type = FaceType::Pressure;
@@ -169,7 +174,7 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
 
 std::vector<io::CheckResult> atmosphericBoundaryLayer(const io::ValidationOptions& options) {
   const std::string name = "atmospheric-boundary-layer";
-  const int H = options.full ? 24 : 16;
+  const int H = std::getenv("VELARIUM_ABL_H") ? std::atoi(std::getenv("VELARIUM_ABL_H")) : options.full ? 24 : 16;
   const double dx = 160.0 / H, z0 = 0.3, uRef = 10;
   const int kRef = int(std::lround(45 / dx - 0.5));
   const double zRef = (kRef + 0.5) * dx;
@@ -203,7 +208,7 @@ std::vector<io::CheckResult> atmosphericBoundaryLayer(const io::ValidationOption
     for (int k = 0; k < 3; ++k)
       std::printf("wall function, %c at x = %ld.5 cells: sigma/u_ref %.4f (target %.2f), L %.2f m (target %.1f)\n",
                   "uvw"[k], wall.station, wall.intensity[k], std::array{0.10, 0.08, 0.06}[k], wall.lengthScale[k],
-                  std::array{4.0, 2.5, 2.0}[k] * dx);
+                  kLengthScale[k]);
   out.push_back(io::relativeCheck(name, tag + "wall function: mean u(z_ref) at the outlet vs at the inlet",
                                   wall.outlet[kRef], wall.inlet[kRef], 0.05));
   out.push_back(boundCheck(name,

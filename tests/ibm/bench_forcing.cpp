@@ -33,7 +33,18 @@ double seconds() {
 
 TEST(Bench, ForcingAgainstFluidStep) {
   lbm::Domain domain({{3, 3, 3}, 32, {true, true, true}}, MPI_COMM_WORLD);
-  lbm::Fluid<L, double> fluid(domain, {}, {[](const std::array<long, 3>&) { return lbm::CellType::Fluid; }, {}, false, {}});
+  // IBM_BENCH_COLLISION=regularized-les: the fluid step of the wind cases
+  // (hanging roof, tent: regularized collision + Smagorinsky at tau - 1/2 of
+  // 1e-6) instead of the default TRT at tau = 0.8.
+  lbm::CollisionParams collision;
+  if (const char* name = std::getenv("IBM_BENCH_COLLISION")) {
+    ASSERT_STREQ(name, "regularized-les") << "IBM_BENCH_COLLISION: only regularized-les is known";
+    collision.model = lbm::CollisionModel::Regularized;
+    collision.les = true;
+    collision.tau = 0.5 + 1e-6;
+  }
+  std::printf("fluid step: %s%s\n", lbm::toString(collision.model), collision.les ? " + Smagorinsky" : "");
+  lbm::Fluid<L, double> fluid(domain, collision, {[](const std::array<long, 3>&) { return lbm::CellType::Fluid; }, {}, false, {}});
   fluid.initialize([](const std::array<long, 3>& c, double& rho, std::array<double, 3>& u) {
     rho = 1;
     u = {0.02, 0.001 * (c[1] % 7), 0};
