@@ -24,7 +24,8 @@ struct EdgeLink {
   std::int64_t far;    // x + c_dir, not fluid
   std::uint8_t dir;
   std::uint8_t type;     // CellType of far (the same for the whole run)
-  std::uint8_t paired;   // slip rule: bit 0 the fill's mirror partner, bit 1 the redirect's, is of that type
+  std::uint8_t paired;   // slip rule: bit 0 the fill's mirror partner, bit 1 the redirect's, is of that type;
+                         // bit 2, bit 3: it is a velocity cell (an inlet edge: bounce back with its velocity)
   std::uint16_t length;  // links in the run
 };
 

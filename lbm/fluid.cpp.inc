@@ -127,8 +127,12 @@ void Fluid<L, Real>::classifyRows() {
               std::uint8_t paired = 0;
               if (isSlip(t)) {
                 const int o = L::opposite[i], kf = L::mirror[t & 7][o], kr = L::mirror[t & 7][i];
-                if (b.type[idx + shape_.offset(L::c[kf][0], L::c[kf][1], L::c[kf][2])] == t) paired |= 1;
-                if (b.type[idx - shape_.offset(L::c[kr][0], L::c[kr][1], L::c[kr][2])] == t) paired |= 2;
+                const std::uint8_t tf = b.type[idx + shape_.offset(L::c[kf][0], L::c[kf][1], L::c[kf][2])];
+                const std::uint8_t tr = b.type[idx - shape_.offset(L::c[kr][0], L::c[kr][1], L::c[kr][2])];
+                if (tf == t) paired |= 1;
+                if (tr == t) paired |= 2;
+                if (CellType(tf) == CellType::Velocity) paired |= 4;
+                if (CellType(tr) == CellType::Velocity) paired |= 8;
               }
               b.edgeLinks.push_back({idx, far, std::uint8_t(i), t, paired, 1});
             }

@@ -60,6 +60,15 @@ void fillEdgeLinks(Block<Real>& b, const BlockShape& s, std::size_t first, std::
       default: {
         const int k = L::mirror[l.type & 7][o];
         const Real* in = pop((l.paired & 1) ? L::opposite[k] : o) + x;
+        if (l.paired & 4) {  // inlet edge: bounce-back with the velocity cell's velocity (loadCell)
+          const std::ptrdiff_t partner = x + s.offset(L::c[k][0], L::c[k][1], L::c[k][2]);
+          const Real *vx = bv.ux + partner, *vy = bv.uy + partner, *vz = bv.uz + partner;
+          for (int j = 0; j < len; ++j) {
+            const Real cu = Real(L::c[o][0]) * vx[j] + Real(L::c[o][1]) * vy[j] + Real(L::c[o][2]) * vz[j];
+            out[j] = in[j] + Real(6 * L::w[o]) * cu;
+          }
+          break;
+        }
         for (int j = 0; j < len; ++j) out[j] = in[j];
         break;
       }
@@ -129,6 +138,15 @@ void redirectEdgeLinks(Block<Real>& b, const BlockShape& s, std::size_t first, s
       default: {
         const int k = L::mirror[l.type & 7][i];
         Real* out = pop((l.paired & 2) ? k : o) + x;
+        if (l.paired & 8) {  // inlet edge (storeCell)
+          const std::ptrdiff_t partner = x - s.offset(L::c[k][0], L::c[k][1], L::c[k][2]);
+          const Real *vx = bv.ux + partner, *vy = bv.uy + partner, *vz = bv.uz + partner;
+          for (int j = 0; j < len; ++j) {
+            const Real cu = Real(L::c[i][0]) * vx[j] + Real(L::c[i][1]) * vy[j] + Real(L::c[i][2]) * vz[j];
+            out[j] = in[j] - Real(6 * L::w[i]) * cu;
+          }
+          break;
+        }
         for (int j = 0; j < len; ++j) out[j] = in[j];
         break;
       }

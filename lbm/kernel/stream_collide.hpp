@@ -16,7 +16,11 @@
 //             shear stress, exact for flow parallel to a flat face). The pair
 //             (i, m(i)) is used only when the mirrored link ends in a cell of
 //             the same slip type; otherwise (edges where the faces of two
-//             types meet) the link bounces back, so every slot keeps one writer.
+//             types meet) the link bounces back, so every slot keeps one writer:
+//             with the velocity of the velocity cell the mirrored link ends
+//             in, if it does (an inlet edge: a plain bounce-back there held
+//             the cell's tangential velocity at rest, and the top row behind
+//             an inlet under a slip top ran 20 % slow, lbm/validation/README.md).
 // SIMD chunks of a row whose cells are all fluid take the vectorized bulk
 // path; their links to non-fluid neighbours are handled around it
 // (boundary_links.hpp).
@@ -76,8 +80,16 @@ inline void loadCell(const Block<Real>& b, const BlockShape& s, std::ptrdiff_t x
         default: {  // slip: f_i is what x sent along its mirror k, stored in slot opp(k)
           const std::uint8_t t = b.type[src];
           const int k = L::mirror[t & 7][i];
-          const bool paired = b.type[x + s.offset(L::c[k][0], L::c[k][1], L::c[k][2])] == t;
-          f[i] = paired ? b.pop(L::opposite[k], cells)[x] : b.pop(i, cells)[x];
+          const std::ptrdiff_t partner = x + s.offset(L::c[k][0], L::c[k][1], L::c[k][2]);
+          if (b.type[partner] == t) {
+            f[i] = b.pop(L::opposite[k], cells)[x];
+          } else if (CellType(b.type[partner]) == CellType::Velocity) {
+            const Real cu = Real(L::c[i][0]) * bv.ux[partner] + Real(L::c[i][1]) * bv.uy[partner] +
+                            Real(L::c[i][2]) * bv.uz[partner];
+            f[i] = b.pop(i, cells)[x] + Real(6 * L::w[i]) * cu;
+          } else {
+            f[i] = b.pop(i, cells)[x];
+          }
           break;
         }
       }
@@ -113,8 +125,16 @@ inline void storeCell(Block<Real>& b, const BlockShape& s, std::ptrdiff_t x, con
         default: {  // slip: reflected into the mirror's slot, read back next step
           const std::uint8_t t = b.type[dst];
           const int k = L::mirror[t & 7][i];
-          const bool paired = b.type[x - s.offset(L::c[k][0], L::c[k][1], L::c[k][2])] == t;
-          b.pop(paired ? k : o, cells)[x] = f[i];
+          const std::ptrdiff_t partner = x - s.offset(L::c[k][0], L::c[k][1], L::c[k][2]);
+          if (b.type[partner] == t) {
+            b.pop(k, cells)[x] = f[i];
+          } else if (CellType(b.type[partner]) == CellType::Velocity) {
+            const Real cu = Real(L::c[i][0]) * bv.ux[partner] + Real(L::c[i][1]) * bv.uy[partner] +
+                            Real(L::c[i][2]) * bv.uz[partner];
+            b.pop(o, cells)[x] = f[i] - Real(6 * L::w[i]) * cu;
+          } else {
+            b.pop(o, cells)[x] = f[i];
+          }
           break;
         }
       }

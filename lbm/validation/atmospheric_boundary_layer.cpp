@@ -15,6 +15,12 @@
 // z_ref changes by at most 5 % from inlet to outlet (the bound), the
 // outlet profile's rms deviation from the log law over the lower half is
 // smaller with the wall function than with bounce-back (ratio < 1).
+//
+// Study knobs (environment, with VELARIUM_ABL_TRACE; see the README):
+// VELARIUM_ABL_H (grid), VELARIUM_ABL_X0 (turbulence plane),
+// VELARIUM_ABL_BULK_TAU (fluid.bulk_relaxation_time), VELARIUM_ABL_TI (a
+// factor on the intensities), VELARIUM_ABL_UNIFORM (uniform inflow),
+// VELARIUM_ABL_START (start at u_ref instead of rest), VELARIUM_ABL_WALL_DAMPING.
 #include "lbm/inflow/synthetic_turbulence.hpp"
 #include "lbm/lattice.hpp"
 #include "lbm/options/fluid_case.hpp"
@@ -84,7 +90,8 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
   in.wind.referenceHeight = zRef;
   in.verticalAxis = 2;
   in.turbulence.intensity = {0.10, 0.08, 0.06};
-  if (std::getenv("VELARIUM_ABL_TI")) for (auto& i : in.turbulence.intensity) i *= std::atof(std::getenv("VELARIUM_ABL_TI"));
+  if (const char* factor = std::getenv("VELARIUM_ABL_TI"))
+    for (auto& i : in.turbulence.intensity) i *= std::atof(factor);
   in.turbulence.lengthScale = kLengthScale;
   in.turbulence.seed = 3;
   FaceBoundary& out = c.faces[1];
@@ -95,6 +102,7 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
   c.faces[4].wallFunction = wallFunction;
   c.faces[4].wind.roughnessLength = z0;
   c.faces[5].type = FaceType::Slip;
+  if (std::getenv("VELARIUM_ABL_START")) c.initialVelocity = {uRef, 0, 0};
 
   const auto solver = makeFluidSolver(c, comm);
   const double uLat = 0.06;

@@ -7,10 +7,17 @@
 //  (b) a full channel (walls at both y faces) whose z faces are slip instead
 //      of periodic: the flow must stay independent of z; compared with the
 //      periodic-z solution (differences only from the wall/slip edges).
+//  (c) uniform flow between two velocity faces (inlet and outlet at U),
+//      slip faces below and above, periodic across: u = U is exact, so it
+//      must stay, to round-off, also in the cells at the inlet/slip edges
+//      (where a plain bounce-back of the unpaired mirror link took 1/6 of U
+//      per step from the edge cell before: 15 % of U after 200 steps; D3Q19
+//      TRT and D3Q27 regularized + Smagorinsky).
 #include "lbm/lattice.hpp"
 #include "lbm/validation/checks.hpp"
 #include "lbm/validation/support.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -50,6 +57,36 @@ GlobalField steadyChannel(int H, int depth, bool slipTop, bool slipSides, double
   return gather(fluid);
 }
 
+// Largest |u - (U, 0, 0)| / U after `steps` steps of case (c).
+template <class L>
+double uniformBetweenVelocityFaces(const CollisionParams& cp, long steps, MPI_Comm comm) {
+  constexpr int Lx = 32, Ly = 8, Lz = 16;
+  constexpr double U = 0.05;
+  const DomainSpec spec{{Lx / kBlock, Ly / kBlock, Lz / kBlock}, kBlock, {false, true, false}};
+  const Domain domain(spec, comm);
+  Geometry geometry;
+  geometry.cellType = [](const std::array<long, 3>& c) {
+    if (c[0] < 0 || c[0] >= Lx) return CellType::Velocity;  // also the edge and corner cells
+    if (c[2] < 0 || c[2] >= Lz) return CellType(slipType(4));
+    return CellType::Fluid;
+  };
+  geometry.boundaryValue = [](const std::array<long, 3>&, long, std::array<double, 3>& u, double& rho) {
+    u = {U, 0, 0};
+    rho = 1;
+  };
+  Fluid<L, double> fluid(domain, cp, geometry);
+  fluid.initialize([](const std::array<long, 3>&, double& rho, std::array<double, 3>& u) {
+    rho = 1;
+    u = {U, 0, 0};
+  });
+  for (long s = 0; s < steps; ++s) fluid.step();
+  const GlobalField g = gather(fluid);
+  double worst = 0;
+  for (std::size_t i = 0; i < g.ux.size(); ++i)
+    worst = std::max({worst, std::abs(g.ux[i] - U) / U, std::abs(g.uy[i]) / U, std::abs(g.uz[i]) / U});
+  return worst;
+}
+
 }  // namespace
 
 std::vector<io::CheckResult> freeSlip(const io::ValidationOptions& options) {
@@ -80,6 +117,20 @@ std::vector<io::CheckResult> freeSlip(const io::ValidationOptions& options) {
   const GlobalField sides = steadyChannel<D3Q19>(H, 16, false, true, F2, options.comm);
   out.push_back(boundCheck(name, "D3Q19 slip z faces: max |u - u(periodic z)| / u_max",
                            maxRelativeDifference(sides.ux, periodic.ux), 1e-3));
+  // (c) uniform flow between velocity faces under and over slip faces.
+  CollisionParams trt;
+  trt.model = CollisionModel::TRT;
+  trt.tau = 0.8;
+  CollisionParams regularized;
+  regularized.model = CollisionModel::Regularized;
+  regularized.les = true;
+  regularized.tau = 0.8;
+  out.push_back(boundCheck(name, "D3Q19 TRT uniform flow between velocity faces, slip below and above: max |u - U| / U",
+                           uniformBetweenVelocityFaces<D3Q19>(trt, 200, options.comm), 1e-12));
+  out.push_back(boundCheck(name,
+                           "D3Q27 regularized + LES uniform flow between velocity faces, slip below and above: max "
+                           "|u - U| / U",
+                           uniformBetweenVelocityFaces<D3Q27>(regularized, 200, options.comm), 1e-12));
   return out;
 }
 
