@@ -20,7 +20,8 @@
 // VELARIUM_ABL_H (grid), VELARIUM_ABL_X0 (turbulence plane),
 // VELARIUM_ABL_BULK_TAU (fluid.bulk_relaxation_time), VELARIUM_ABL_TI (a
 // factor on the intensities), VELARIUM_ABL_UNIFORM (uniform inflow),
-// VELARIUM_ABL_START (start at u_ref instead of rest), VELARIUM_ABL_WALL_DAMPING.
+// VELARIUM_ABL_START (start at u_ref instead of rest), VELARIUM_ABL_NU (the
+// viscosity, m^2/s), VELARIUM_ABL_WALL_DAMPING.
 #include "lbm/inflow/synthetic_turbulence.hpp"
 #include "lbm/lattice.hpp"
 #include "lbm/options/fluid_case.hpp"
@@ -75,7 +76,7 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
   c.min = {0, 0, 0};
   c.max = {Lx * dx, Ly * dx, H * dx};
   c.unitsInput.dx = dx;
-  c.unitsInput.viscosity = 1.5e-5;
+  c.unitsInput.viscosity = std::getenv("VELARIUM_ABL_NU") ? std::atof(std::getenv("VELARIUM_ABL_NU")) : 1.5e-5;
   c.unitsInput.density = 1.2;
   c.unitsInput.referenceVelocity = 2 * uRef;
   c.unitsInput.dt = 0.06 * dx / uRef;  // u_ref -> 0.06 lattice
