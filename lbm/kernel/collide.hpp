@@ -167,44 +167,46 @@ inline __attribute__((always_inline)) void collideChunk(Real (&f)[L::Q][W], cons
     // Own bulk rate: the trace T of Pi^neq (and the isotropic part of the
     // Guo term's u F + F u) relaxes with omegaBulk instead of om, i.e.
     // (1 - om) Q:Pi + (om - omegaBulk) (T/3) Q:I with Q:I = |c|^2 - 1 (zero
-    // on the axis links); the forcing term alike with (1 - omega/2).
-    [[maybe_unused]] Real bulk[W];
-    if constexpr (M == CollisionModel::Regularized) {
-      if (k.bulkOwn) {
+    // on the axis links); the forcing term alike with (1 - omega/2). The
+    // relaxation is compiled twice so that the standard model does no
+    // extra work.
+    auto relax = [&]<bool Bulk>() {
+      [[maybe_unused]] Real bulk[W];
+      if constexpr (Bulk) {
         VEL_LANES {
           Real t = pxx[w] + pyy[w] + pzz[w];
           if constexpr (Forced) t += ux[w] * Fx[w] + uy[w] * Fy[w] + uz[w] * Fz[w];
           bulk[w] = Real(1.5) * (om[w] - k.omegaBulk) * t;
         }
-      } else {
-        VEL_LANES bulk[w] = 0;
       }
-    }
-    staticFor<Q>([&]<int i>() {
-      constexpr Real cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
-      constexpr Real wi = L::w[i];
-      constexpr Real trace = cx * cx + cy * cy + cz * cz - 1;  // Q_i : I
-      VEL_LANES {
-        const Real cu = cx * ux[w] + cy * uy[w] + cz * uz[w];
-        const Real feq = wi * (drho[w] + rho[w] * (Real(3) * cu + Real(4.5) * cu * cu - usq[w]));
-        Real v;
-        if constexpr (M == CollisionModel::Regularized) {
-          const Real qpi = (cx * cx - Real(1.0 / 3)) * pxx[w] + (cy * cy - Real(1.0 / 3)) * pyy[w] +
-                           (cz * cz - Real(1.0 / 3)) * pzz[w] +
-                           Real(2) * ((cx * cy) * pxy[w] + (cx * cz) * pxz[w] + (cy * cz) * pyz[w]);
-          v = feq + (Real(1) - om[w]) * Real(4.5) * wi * qpi;
-          if constexpr (trace != 0) v += (wi * trace) * bulk[w];
-        } else {
-          v = f[i][w] - om[w] * (f[i][w] - feq);
+      staticFor<Q>([&]<int i>() {
+        constexpr Real cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
+        constexpr Real wi = L::w[i];
+        constexpr Real trace = cx * cx + cy * cy + cz * cz - 1;  // Q_i : I
+        VEL_LANES {
+          const Real cu = cx * ux[w] + cy * uy[w] + cz * uz[w];
+          const Real feq = wi * (drho[w] + rho[w] * (Real(3) * cu + Real(4.5) * cu * cu - usq[w]));
+          Real v;
+          if constexpr (M == CollisionModel::Regularized) {
+            const Real qpi = (cx * cx - Real(1.0 / 3)) * pxx[w] + (cy * cy - Real(1.0 / 3)) * pyy[w] +
+                             (cz * cz - Real(1.0 / 3)) * pzz[w] +
+                             Real(2) * ((cx * cy) * pxy[w] + (cx * cz) * pxz[w] + (cy * cz) * pyz[w]);
+            v = feq + (Real(1) - om[w]) * Real(4.5) * wi * qpi;
+            if constexpr (Bulk && trace != 0) v += (wi * trace) * bulk[w];
+          } else {
+            v = f[i][w] - om[w] * (f[i][w] - feq);
+          }
+          if constexpr (Forced) {
+            const Real cF = cx * Fx[w] + cy * Fy[w] + cz * Fz[w];
+            const Real uF = ux[w] * Fx[w] + uy[w] * Fy[w] + uz[w] * Fz[w];
+            v += (Real(1) - Real(0.5) * om[w]) * wi * (Real(3) * (cF - uF) + Real(9) * cu * cF);
+          }
+          f[i][w] = v;
         }
-        if constexpr (Forced) {
-          const Real cF = cx * Fx[w] + cy * Fy[w] + cz * Fz[w];
-          const Real uF = ux[w] * Fx[w] + uy[w] * Fy[w] + uz[w] * Fz[w];
-          v += (Real(1) - Real(0.5) * om[w]) * wi * (Real(3) * (cF - uF) + Real(9) * cu * cF);
-        }
-        f[i][w] = v;
-      }
-    });
+      });
+    };
+    if (M == CollisionModel::Regularized && k.bulkOwn) relax.template operator()<M == CollisionModel::Regularized>();
+    else relax.template operator()<false>();
   }
 }
 
