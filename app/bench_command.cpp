@@ -26,7 +26,7 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
   auto* cmd = cli.add_subcommand("bench", "Measure the fluid kernel against the memory-bandwidth bound");
   cmd->add_option("--lattice", args->o.lattice, "velocity set")->check(CLI::IsMember({"D3Q19", "D3Q27"}))->capture_default_str();
   cmd->add_option("--precision", args->o.precision, "real type")->check(CLI::IsMember({"double", "float"}))->capture_default_str();
-  cmd->add_option("--collision", args->collision, "collision model")->check(CLI::IsMember({"bgk", "trt", "regularized"}))->capture_default_str();
+  cmd->add_option("--collision", args->collision, "collision model")->check(CLI::IsMember({"bgk", "trt", "regularized", "recursive_regularized"}))->capture_default_str();
   cmd->add_flag("--les", args->les, "Smagorinsky eddy viscosity");
   cmd->add_option("--cells", args->o.cells, "edge of the periodic box in cells")->check(CLI::Range(8, 1024))->capture_default_str();
   cmd->add_option("--block", args->o.blockSize, "block edge in cells")->check(CLI::Range(4, 512))->capture_default_str();
@@ -42,6 +42,7 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
     o.collision.model = args->collision == "bgk" ? lbm::CollisionModel::BGK
                         : args->collision == "trt" ? lbm::CollisionModel::TRT
                                                    : lbm::CollisionModel::Regularized;
+    o.collision.recursive = args->collision == "recursive_regularized";
     o.collision.les = args->les;
     o.collision.tau = 0.6;
     if (args->windTunnel) {

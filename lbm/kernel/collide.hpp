@@ -21,6 +21,7 @@ struct KernelConstants {
   Real magic;
   Real omegaBulk;   // rate of the stress trace (regularized), if bulkOwn
   bool bulkOwn;
+  bool recursive;   // recursive regularization (regularized)
   explicit KernelConstants(const CollisionParams& p)
       : omega(Real(1.0 / p.tau)),
         omegaMinus(Real(1.0 / (p.magic / (p.tau - 0.5) + 0.5))),
@@ -28,10 +29,41 @@ struct KernelConstants {
         lesFactor(Real(18.0 * std::sqrt(2.0) * p.smagorinsky * p.smagorinsky)),
         magic(Real(p.magic)),
         omegaBulk(Real(p.bulkTau > 0 ? 1.0 / p.bulkTau : 0.0)),
-        bulkOwn(p.bulkTau > 0) {}
+        bulkOwn(p.bulkTau > 0),
+        recursive(p.recursive) {}
 };
 
 #define VEL_LANES _Pragma("GCC ivdep") for (int w = 0; w < W; ++w)
+
+// Third-order Hermite polynomials on a lattice, for recursive regularization:
+// per pair p (0: xxy/yzz along y, 1: xzz/xyy along x, 2: yyz/xxz along z)
+// their sum and difference, which are orthogonal on D3Q19 and D3Q27 alike
+// (D3Q19 lacks xyz and gives the difference a norm of its own), and xyz.
+namespace hermite3 {
+// The pair's axis and its two partner axes: H_aab + H_bbc type sums.
+constexpr int kAxis[3][3] = {{1, 0, 2}, {0, 2, 1}, {2, 1, 0}};  // {along, first squared, second squared}
+template <class L>
+constexpr double value(int i, int p, int sign) {
+  const auto& c = L::c[i];
+  const double a = c[kAxis[p][0]], s1 = c[kAxis[p][1]], s2 = c[kAxis[p][2]];
+  return ((s1 * s1 - 1.0 / 3) + sign * (s2 * s2 - 1.0 / 3)) * a;
+}
+template <class L>
+constexpr double norm(int p, int sign) {
+  double s = 0;
+  for (int i = 0; i < L::Q; ++i) s += L::w[i] * value<L>(i, p, sign) * value<L>(i, p, sign);
+  return s;
+}
+template <class L>
+constexpr double normXyz() {
+  double s = 0;
+  for (int i = 0; i < L::Q; ++i) {
+    const double h = double(L::c[i][0]) * L::c[i][1] * L::c[i][2];
+    s += L::w[i] * h * h;
+  }
+  return s;
+}
+}  // namespace hermite3
 
 template <class L, class Real, int W, CollisionModel M, bool LES, bool Forced>
 inline __attribute__((always_inline)) void collideChunk(Real (&f)[L::Q][W], const Real* __restrict fx,
@@ -170,13 +202,39 @@ inline __attribute__((always_inline)) void collideChunk(Real (&f)[L::Q][W], cons
     // on the axis links); the forcing term alike with (1 - omega/2). The
     // relaxation is compiled twice so that the standard model does no
     // extra work.
-    auto relax = [&]<bool Bulk>() {
+    auto relax = [&]<bool Bulk, bool Recursive>() {
       [[maybe_unused]] Real bulk[W];
       if constexpr (Bulk) {
         VEL_LANES {
           Real t = pxx[w] + pyy[w] + pzz[w];
           if constexpr (Forced) t += ux[w] * Fx[w] + uy[w] * Fy[w] + uz[w] * Fz[w];
           bulk[w] = Real(1.5) * (om[w] - k.omegaBulk) * t;
+        }
+      }
+      // Recursive: the third-order coefficients of equilibrium (rho u u u)
+      // and rebuilt non-equilibrium (a3 = u a2 + u a2 + u a2 with a2 the
+      // post-collision stress (1 - om) Pi, at the shear rate also for its
+      // trace), as sums and differences per pair (hermite3).
+      [[maybe_unused]] Real a3p[3][W], a3m[3][W], a3xyz[W];
+      if constexpr (Recursive) {
+        VEL_LANES {
+          const Real r = Real(1) - om[w];
+          const Real qxx = r * pxx[w], qyy = r * pyy[w], qzz = r * pzz[w];
+          const Real qxy = r * pxy[w], qxz = r * pxz[w], qyz = r * pyz[w];
+          const Real X = ux[w], Y = uy[w], Z = uz[w], R = rho[w];
+          const Real xxy = R * X * X * Y + Real(2) * X * qxy + Y * qxx;
+          const Real yzz = R * Y * Z * Z + Real(2) * Z * qyz + Y * qzz;
+          const Real xzz = R * X * Z * Z + Real(2) * Z * qxz + X * qzz;
+          const Real xyy = R * X * Y * Y + Real(2) * Y * qxy + X * qyy;
+          const Real yyz = R * Y * Y * Z + Real(2) * Y * qyz + Z * qyy;
+          const Real xxz = R * X * X * Z + Real(2) * X * qxz + Z * qxx;
+          a3p[0][w] = xxy + yzz;
+          a3m[0][w] = xxy - yzz;
+          a3p[1][w] = xzz + xyy;
+          a3m[1][w] = xzz - xyy;
+          a3p[2][w] = yyz + xxz;
+          a3m[2][w] = yyz - xxz;
+          a3xyz[w] = R * X * Y * Z + X * qyz + Y * qxz + Z * qxy;
         }
       }
       staticFor<Q>([&]<int i>() {
@@ -193,6 +251,18 @@ inline __attribute__((always_inline)) void collideChunk(Real (&f)[L::Q][W], cons
                              Real(2) * ((cx * cy) * pxy[w] + (cx * cz) * pxz[w] + (cy * cz) * pyz[w]);
             v = feq + (Real(1) - om[w]) * Real(4.5) * wi * qpi;
             if constexpr (Bulk && trace != 0) v += (wi * trace) * bulk[w];
+            if constexpr (Recursive) {
+              // The projection w_i H_i a / |H|^2 onto each polynomial (its
+              // norm on this lattice), so the rebuilt moments are exact.
+              staticFor<3>([&]<int p>() {
+                constexpr Real hp = Real(hermite3::value<L>(i, p, 1) / hermite3::norm<L>(p, 1));
+                constexpr Real hm = Real(hermite3::value<L>(i, p, -1) / hermite3::norm<L>(p, -1));
+                if constexpr (hp != 0) v += (wi * hp) * a3p[p][w];
+                if constexpr (hm != 0) v += (wi * hm) * a3m[p][w];
+              });
+              if constexpr (hermite3::normXyz<L>() > 0 && cx * cy * cz != 0)
+                v += Real(wi * cx * cy * cz / hermite3::normXyz<L>()) * a3xyz[w];
+            }
           } else {
             v = f[i][w] - om[w] * (f[i][w] - feq);
           }
@@ -205,8 +275,15 @@ inline __attribute__((always_inline)) void collideChunk(Real (&f)[L::Q][W], cons
         }
       });
     };
-    if (M == CollisionModel::Regularized && k.bulkOwn) relax.template operator()<M == CollisionModel::Regularized>();
-    else relax.template operator()<false>();
+    constexpr bool reg = M == CollisionModel::Regularized;
+    if (reg && k.recursive) {
+      if (k.bulkOwn) relax.template operator()<reg, reg>();
+      else relax.template operator()<false, reg>();
+    } else if (reg && k.bulkOwn) {
+      relax.template operator()<reg, false>();
+    } else {
+      relax.template operator()<false, false>();
+    }
   }
 }
 

@@ -25,6 +25,11 @@ struct CollisionParams {
   // damps the lattice's acoustic waves, which then ring across a periodic
   // or slip-walled span (lbm/validation/README.md, the ABL study).
   double bulkTau = 0;
+  // Regularized only: recursive regularization (Malaspinas 2015, Coreixas et
+  // al. 2017): the equilibrium and the rebuilt non-equilibrium carry the
+  // third-order Hermite terms the lattice supports, the latter from the
+  // second-order ones, a3 = u a2 + ... (more stable at tau -> 1/2).
+  bool recursive = false;
 };
 
 }  // namespace velarium::lbm

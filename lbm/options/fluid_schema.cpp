@@ -50,8 +50,10 @@ void declareFluidSchema(io::Schema& schema) {
   f.real("dt", "s", "time step; when absent it follows from mach").greaterThan(0);
   f.choice("lattice", {"D3Q19", "D3Q27"}, "velocity set").defaultValue("D3Q19");
   f.choice("precision", {"double", "float"}, "real type of the populations").defaultValue("double");
-  f.choice("collision", {"bgk", "trt", "regularized"},
-           "collision model; regularized stays stable at high Reynolds number")
+  f.choice("collision", {"bgk", "trt", "regularized", "recursive_regularized"},
+           "collision model; regularized stays stable at high Reynolds number; recursive_regularized adds the "
+           "third-order Hermite terms to its equilibrium and rebuilt stress (Malaspinas 2015), more stable still "
+           "at tau -> 1/2 in sheared flow")
       .defaultValue("trt");
   f.real("trt_magic", "-", "TRT magic parameter Lambda (3/16 puts halfway walls exactly)")
       .defaultValue(3.0 / 16.0)
@@ -153,12 +155,14 @@ FluidCase readFluidCase(const io::Config& root) {
   c.precision = f.string("precision");
   const std::string& col = f.string("collision");
   c.collision.model = col == "bgk" ? CollisionModel::BGK : col == "trt" ? CollisionModel::TRT : CollisionModel::Regularized;
+  c.collision.recursive = col == "recursive_regularized";
   c.collision.magic = f.real("trt_magic");
   c.collision.les = f.boolean("les");
   c.collision.smagorinsky = f.real("smagorinsky");
   if (f.has("bulk_relaxation_time")) {
     if (c.collision.model != CollisionModel::Regularized)
-      f.fail("bulk_relaxation_time", "is a parameter of collision: regularized; remove it or set that collision");
+      f.fail("bulk_relaxation_time",
+             "is a parameter of collision: regularized (or recursive_regularized); remove it or set that collision");
     c.collision.bulkTau = f.real("bulk_relaxation_time");
   }
   const std::string& damping = f.string("les_wall_damping");

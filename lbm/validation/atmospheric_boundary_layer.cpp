@@ -3,7 +3,7 @@
 // EN 1991-1-4 terrain III, u_ref = 10 m/s at z_ref ~ 45 m) with the
 // divergence-free synthetic turbulence, a 160 m deep domain six depths long,
 // periodic sides, a slip top, a pressure outlet with a sponge; LES
-// (regularized collision + Smagorinsky) at the air's viscosity, so coarse
+// (recursive regularized collision + Smagorinsky) at the air's viscosity, so coarse
 // that the first cell centre sits at 5 m (quick) and the log layer is not
 // resolved: the case the wall function is for. Built from a FluidCase
 // through makeFluidSolver, the path a case file takes.
@@ -14,7 +14,10 @@
 // after 1.5 of warm-up. Checks: with the wall function the mean velocity at
 // z_ref changes by at most 5 % from inlet to outlet (the issue's bound), the
 // outlet profile's rms deviation from the log law over the lower half is
-// smaller with the wall function than with bounce-back (ratio < 1).
+// smaller with the wall function than with bounce-back (ratio < 1), and
+// the inflow turbulence (intensity 0.10/0.08/0.06, integral length
+// 40/25/20 m) on the plane 3.5 cells in, over one period of the frozen box:
+// sigma_i within 10 % (quick and --full), L_i within 20 % (--full, H = 32).
 //
 // Study knobs (environment, with VELARIUM_ABL_TRACE; see the README):
 // VELARIUM_ABL_H (grid), VELARIUM_ABL_X0 (turbulence plane),
@@ -67,6 +70,10 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
   FluidCase c;
   c.collision.model = CollisionModel::Regularized;
   c.collision.les = true;
+  // Recursive regularization: the plain regularized model at tau - 1/2 ~
+  // 1e-7 grows a spanwise noise in this sheared layer (README);
+  // VELARIUM_ABL_PLAIN=1 runs it for comparison.
+  c.collision.recursive = std::getenv("VELARIUM_ABL_PLAIN") == nullptr;
   if (std::getenv("VELARIUM_ABL_BULK_TAU")) c.collision.bulkTau = std::atof(std::getenv("VELARIUM_ABL_BULK_TAU"));
   // A study, not a check: VELARIUM_ABL_WALL_DAMPING=1 runs both grounds with
   // the Mason-Thomson damped Smagorinsky length (les/wall_damping_law.hpp).
@@ -113,7 +120,9 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
   const int n = block;
   // The same box the inlet carries in (case_geometry.cpp), for its period.
   const SyntheticTurbulence box(in.turbulence, Ly, H, dx, uRef);
-  const bool study = std::getenv("VELARIUM_ABL_TRACE") != nullptr;
+  const bool trace = std::getenv("VELARIUM_ABL_TRACE") != nullptr;
+  // The inflow turbulence is measured (and checked) with the wall function.
+  const bool study = wallFunction || trace;
   const auto* caseFluid = dynamic_cast<const CaseFluid<D3Q19, double>*>(solver.get());
   if (study && !caseFluid) throw std::logic_error("atmospheric-boundary-layer: expected a D3Q19 double fluid");
   const long period = study ? std::lround(box.boxLength() / uLat) : 0;
@@ -159,7 +168,7 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
   auto inflowMean = [&](int k) {
     return [&, k](int z) { return k == 0 ? uLat * in.wind.factor((z + 0.5) * dx) : 0.0; };
   };
-  for (int z = 0; z < H; ++z) {
+  for (int z = 0; z < H && trace; ++z) {
     std::printf("%s ground, row %2d: sigma/u_ref, L (m):", wallFunction ? "wall-function" : "bounce-back", z);
     for (int k = 0; k < 3; ++k) {
       const auto [sigma, fraction] = turbulence.sigmaAndLengthFraction(k, z, z + 1, inflowMean(k));
@@ -167,7 +176,7 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
     }
     std::printf("\n");
   }
-  for (int k = 0; k < 3; ++k) {
+  for (int k = 0; k < 3 && trace; ++k) {
     const auto [sigma, fraction] = imposed.sigmaAndLengthFraction(k, 3, H - 3, [](int) { return 0.0; });
     std::printf("imposed %c: sigma/u_ref %.4f, L %.2f m\n", "uvw"[k], sigma / uLat, fraction * box.boxLength() * dx);
   }
@@ -183,7 +192,9 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
 
 std::vector<io::CheckResult> atmosphericBoundaryLayer(const io::ValidationOptions& options) {
   const std::string name = "atmospheric-boundary-layer";
-  const int H = std::getenv("VELARIUM_ABL_H") ? std::atoi(std::getenv("VELARIUM_ABL_H")) : options.full ? 24 : 16;
+  // --full: H = 32, where the integral lengths span 4-8 cells (at H = 16
+  // only 2-4, too few to carry them; the intensities are checked on both).
+  const int H = std::getenv("VELARIUM_ABL_H") ? std::atoi(std::getenv("VELARIUM_ABL_H")) : options.full ? 32 : 16;
   const double dx = 160.0 / H, z0 = 0.3, uRef = 10;
   const int kRef = int(std::lround(45 / dx - 0.5));
   const double zRef = (kRef + 0.5) * dx;
@@ -210,19 +221,22 @@ std::vector<io::CheckResult> atmosphericBoundaryLayer(const io::ValidationOption
   }
   const std::string tag = "H=" + std::to_string(H) + " cells, z_ref=" + std::to_string(int(std::lround(zRef))) + " m: ";
   std::vector<io::CheckResult> out;
-  // The synthetic turbulence near the inlet: a study (VELARIUM_ABL_TRACE),
-  // not a check, because it misses the targets here (see README); the
-  // uniform-inflow validation turbulent-inflow checks them.
-  if (std::getenv("VELARIUM_ABL_TRACE"))
-    for (int k = 0; k < 3; ++k)
-      std::printf("wall function, %c at x = %ld.5 cells: sigma/u_ref %.4f (target %.2f), L %.2f m (target %.1f)\n",
-                  "uvw"[k], wall.station, wall.intensity[k], std::array{0.10, 0.08, 0.06}[k], wall.lengthScale[k],
-                  kLengthScale[k]);
   out.push_back(io::relativeCheck(name, tag + "wall function: mean u(z_ref) at the outlet vs at the inlet",
                                   wall.outlet[kRef], wall.inlet[kRef], 0.05));
   out.push_back(boundCheck(name,
                            tag + "rms deviation from the log law (outlet, lower half), wall function / bounce-back",
                            dBounce > 0 ? dWall / dBounce : 1.0, 0.999));
+  // The synthetic turbulence near the inlet (issue 4: intensity within 10 %,
+  // integral length within 20 % of the targets), over rows 3 .. H-4 of the
+  // plane 3.5 cells in, one period of the frozen box.
+  const std::string at = tag + "turbulence " + std::to_string(wall.station) + ".5 cells in: ";
+  for (int k = 0; k < 3; ++k) {
+    const char c = "uvw"[k];
+    out.push_back(io::relativeCheck(name, at + "sigma_" + c + "/u_ref", wall.intensity[k],
+                                    std::array{0.10, 0.08, 0.06}[k], 0.10));
+    if (options.full || std::getenv("VELARIUM_ABL_H"))
+      out.push_back(io::relativeCheck(name, at + "L_" + c + " (m)", wall.lengthScale[k], kLengthScale[k], 0.20));
+  }
   return out;
 }
 

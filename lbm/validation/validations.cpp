@@ -31,7 +31,8 @@ std::vector<io::Validation> validations() {
       {"turbulent-inflow", "divergence-free von Karman inflow turbulence: intensity and integral length 3.5 cells in",
        turbulentInflow},
       {"atmospheric-boundary-layer",
-       "empty-domain ABL, log inlet over rough ground: u(z_ref) inlet to outlet, log-law wall function vs bounce-back",
+       "empty-domain ABL, log inlet over rough ground: u(z_ref) inlet to outlet, log-law wall function vs bounce-back, "
+       "inflow turbulence 3.5 cells in (intensity; integral length --full)",
        atmosphericBoundaryLayer},
       {"high-re-stability",
        "square prism in 20 m/s wind, Re=1.3e7, regularized+Smagorinsky LES: no NaN, speed, mass, c_D (50 flow-throughs --full)",

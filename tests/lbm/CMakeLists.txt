@@ -20,3 +20,4 @@ velarium_test(lbm_high_re_stability SOURCES test_high_re_stability.cpp LIBS ${_l
 velarium_test(lbm_les_wall_damping SOURCES test_les_wall_damping.cpp LIBS ${_libs} TIMEOUT 120)
 velarium_test(lbm_obstacle_blocks SOURCES test_obstacle_blocks.cpp LIBS ${_libs} RANKS 1 2 TIMEOUT 120)
 velarium_test(lbm_bulk_viscosity SOURCES test_bulk_viscosity.cpp LIBS ${_libs} TIMEOUT 120)
+velarium_test(lbm_recursive_regularization SOURCES test_recursive_regularization.cpp LIBS ${_libs} TIMEOUT 120)
