@@ -279,7 +279,9 @@ void Fluid<L, Real>::runKernels(bool odd, const StepHooks& hooks) {
         case CollisionModel::BGK: planeForModel<L, Real, CollisionModel::BGK>(b, shape_, k, z, odd, les); break;
         case CollisionModel::TRT: planeForModel<L, Real, CollisionModel::TRT>(b, shape_, k, z, odd, les); break;
         case CollisionModel::Regularized:
-          planeForModel<L, Real, CollisionModel::Regularized>(b, shape_, k, z, odd, les);
+        case CollisionModel::RecursiveRegularized:
+          if (k.recursive) planeForModel<L, Real, CollisionModel::RecursiveRegularized>(b, shape_, k, z, odd, les);
+          else planeForModel<L, Real, CollisionModel::Regularized>(b, shape_, k, z, odd, les);
           break;
       }
       // Planes z - 2, z - 1 and z of this block are swept by this thread.

@@ -30,7 +30,7 @@ struct KernelConstants {
         magic(Real(p.magic)),
         omegaBulk(Real(p.bulkTau > 0 ? 1.0 / p.bulkTau : 0.0)),
         bulkOwn(p.bulkTau > 0),
-        recursive(p.recursive) {}
+        recursive(p.recursive || p.model == CollisionModel::RecursiveRegularized) {}
 };
 
 #define VEL_LANES _Pragma("GCC ivdep") for (int w = 0; w < W; ++w)
@@ -100,7 +100,10 @@ inline __attribute__((always_inline)) void collideChunk(Real (&f)[L::Q][W], cons
   }
 
   // Non-equilibrium stress: needed by the eddy viscosity and the regularization.
-  constexpr bool needPi = LES || M == CollisionModel::Regularized;
+  // The regularized models; the recursive one adds third-order terms.
+  constexpr bool regularized = M == CollisionModel::Regularized || M == CollisionModel::RecursiveRegularized;
+  constexpr bool recursive = M == CollisionModel::RecursiveRegularized;
+  constexpr bool needPi = LES || regularized;
   Real pxx[W], pyy[W], pzz[W], pxy[W], pxz[W], pyz[W];
   if constexpr (needPi) {
     // Pi^neq = sum c c (f - w) - c_s^2 drho I - rho u u: the second moment of
@@ -199,91 +202,89 @@ inline __attribute__((always_inline)) void collideChunk(Real (&f)[L::Q][W], cons
     // Own bulk rate: the trace T of Pi^neq (and the isotropic part of the
     // Guo term's u F + F u) relaxes with omegaBulk instead of om, i.e.
     // (1 - om) Q:Pi + (om - omegaBulk) (T/3) Q:I with Q:I = |c|^2 - 1 (zero
-    // on the axis links); the forcing term alike with (1 - omega/2). The
-    // relaxation is compiled twice so that the standard model does no
-    // extra work.
-    auto relax = [&]<bool Bulk, bool Recursive>() {
-      [[maybe_unused]] Real bulk[W];
-      if constexpr (Bulk) {
+    // on the axis links); the forcing term alike with (1 - omega/2). Off,
+    // bulk is 0 and adds exact zeros.
+    [[maybe_unused]] Real bulk[W];
+    if constexpr (regularized) {
+      if (k.bulkOwn) {
         VEL_LANES {
           Real t = pxx[w] + pyy[w] + pzz[w];
           if constexpr (Forced) t += ux[w] * Fx[w] + uy[w] * Fy[w] + uz[w] * Fz[w];
           bulk[w] = Real(1.5) * (om[w] - k.omegaBulk) * t;
         }
+      } else {
+        VEL_LANES bulk[w] = 0;
       }
-      // Recursive: the third-order coefficients of equilibrium (rho u u u)
-      // and rebuilt non-equilibrium (a3 = u a2 + u a2 + u a2 with a2 the
-      // post-collision stress (1 - om) Pi, at the shear rate also for its
-      // trace), as sums and differences per pair (hermite3).
-      [[maybe_unused]] Real a3p[3][W], a3m[3][W], a3xyz[W];
-      if constexpr (Recursive) {
-        VEL_LANES {
-          const Real r = Real(1) - om[w];
-          const Real qxx = r * pxx[w], qyy = r * pyy[w], qzz = r * pzz[w];
-          const Real qxy = r * pxy[w], qxz = r * pxz[w], qyz = r * pyz[w];
-          const Real X = ux[w], Y = uy[w], Z = uz[w], R = rho[w];
-          const Real xxy = R * X * X * Y + Real(2) * X * qxy + Y * qxx;
-          const Real yzz = R * Y * Z * Z + Real(2) * Z * qyz + Y * qzz;
-          const Real xzz = R * X * Z * Z + Real(2) * Z * qxz + X * qzz;
-          const Real xyy = R * X * Y * Y + Real(2) * Y * qxy + X * qyy;
-          const Real yyz = R * Y * Y * Z + Real(2) * Y * qyz + Z * qyy;
-          const Real xxz = R * X * X * Z + Real(2) * X * qxz + Z * qxx;
-          a3p[0][w] = xxy + yzz;
-          a3m[0][w] = xxy - yzz;
-          a3p[1][w] = xzz + xyy;
-          a3m[1][w] = xzz - xyy;
-          a3p[2][w] = yyz + xxz;
-          a3m[2][w] = yyz - xxz;
-          a3xyz[w] = R * X * Y * Z + X * qyz + Y * qxz + Z * qxy;
-        }
-      }
-      staticFor<Q>([&]<int i>() {
-        constexpr Real cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
-        constexpr Real wi = L::w[i];
-        constexpr Real trace = cx * cx + cy * cy + cz * cz - 1;  // Q_i : I
-        VEL_LANES {
-          const Real cu = cx * ux[w] + cy * uy[w] + cz * uz[w];
-          const Real feq = wi * (drho[w] + rho[w] * (Real(3) * cu + Real(4.5) * cu * cu - usq[w]));
-          Real v;
-          if constexpr (M == CollisionModel::Regularized) {
-            const Real qpi = (cx * cx - Real(1.0 / 3)) * pxx[w] + (cy * cy - Real(1.0 / 3)) * pyy[w] +
-                             (cz * cz - Real(1.0 / 3)) * pzz[w] +
-                             Real(2) * ((cx * cy) * pxy[w] + (cx * cz) * pxz[w] + (cy * cz) * pyz[w]);
-            v = feq + (Real(1) - om[w]) * Real(4.5) * wi * qpi;
-            if constexpr (Bulk && trace != 0) v += (wi * trace) * bulk[w];
-            if constexpr (Recursive) {
-              // The projection w_i H_i a / |H|^2 onto each polynomial (its
-              // norm on this lattice), so the rebuilt moments are exact.
-              staticFor<3>([&]<int p>() {
-                constexpr Real hp = Real(hermite3::value<L>(i, p, 1) / hermite3::norm<L>(p, 1));
-                constexpr Real hm = Real(hermite3::value<L>(i, p, -1) / hermite3::norm<L>(p, -1));
-                if constexpr (hp != 0) v += (wi * hp) * a3p[p][w];
-                if constexpr (hm != 0) v += (wi * hm) * a3m[p][w];
-              });
-              if constexpr (hermite3::normXyz<L>() > 0 && cx * cy * cz != 0)
-                v += Real(wi * cx * cy * cz / hermite3::normXyz<L>()) * a3xyz[w];
-            }
-          } else {
-            v = f[i][w] - om[w] * (f[i][w] - feq);
-          }
-          if constexpr (Forced) {
-            const Real cF = cx * Fx[w] + cy * Fy[w] + cz * Fz[w];
-            const Real uF = ux[w] * Fx[w] + uy[w] * Fy[w] + uz[w] * Fz[w];
-            v += (Real(1) - Real(0.5) * om[w]) * wi * (Real(3) * (cF - uF) + Real(9) * cu * cF);
-          }
-          f[i][w] = v;
-        }
-      });
-    };
-    constexpr bool reg = M == CollisionModel::Regularized;
-    if (reg && k.recursive) {
-      if (k.bulkOwn) relax.template operator()<reg, reg>();
-      else relax.template operator()<false, reg>();
-    } else if (reg && k.bulkOwn) {
-      relax.template operator()<reg, false>();
-    } else {
-      relax.template operator()<false, false>();
     }
+    // Recursive: the third-order coefficients of equilibrium (rho u u u)
+    // and rebuilt non-equilibrium (a3 = u a2 + u a2 + u a2 with a2 the
+    // post-collision stress (1 - om) Pi, at the shear rate also for its
+    // trace), as sums and differences per pair (hermite3).
+    [[maybe_unused]] Real a3p[3][W], a3m[3][W], a3xyz[W];
+    if constexpr (recursive) {
+      VEL_LANES {
+        const Real r = Real(1) - om[w];
+        const Real qxx = r * pxx[w], qyy = r * pyy[w], qzz = r * pzz[w];
+        const Real qxy = r * pxy[w], qxz = r * pxz[w], qyz = r * pyz[w];
+        const Real X = ux[w], Y = uy[w], Z = uz[w], R = rho[w];
+        const Real xxy = R * X * X * Y + Real(2) * X * qxy + Y * qxx;
+        const Real yzz = R * Y * Z * Z + Real(2) * Z * qyz + Y * qzz;
+        const Real xzz = R * X * Z * Z + Real(2) * Z * qxz + X * qzz;
+        const Real xyy = R * X * Y * Y + Real(2) * Y * qxy + X * qyy;
+        const Real yyz = R * Y * Y * Z + Real(2) * Y * qyz + Z * qyy;
+        const Real xxz = R * X * X * Z + Real(2) * X * qxz + Z * qxx;
+        a3p[0][w] = xxy + yzz;
+        a3m[0][w] = xxy - yzz;
+        a3p[1][w] = xzz + xyy;
+        a3m[1][w] = xzz - xyy;
+        a3p[2][w] = yyz + xxz;
+        a3m[2][w] = yyz - xxz;
+        a3xyz[w] = R * X * Y * Z + X * qyz + Y * qxz + Z * qxy;
+      }
+    }
+    staticFor<Q>([&]<int i>() {
+      constexpr Real cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
+      constexpr Real wi = L::w[i];
+      constexpr Real trace = cx * cx + cy * cy + cz * cz - 1;  // Q_i : I
+      VEL_LANES {
+        const Real cu = cx * ux[w] + cy * uy[w] + cz * uz[w];
+        const Real feq = wi * (drho[w] + rho[w] * (Real(3) * cu + Real(4.5) * cu * cu - usq[w]));
+        Real v;
+        if constexpr (regularized) {
+          const Real qpi = (cx * cx - Real(1.0 / 3)) * pxx[w] + (cy * cy - Real(1.0 / 3)) * pyy[w] +
+                           (cz * cz - Real(1.0 / 3)) * pzz[w] +
+                           Real(2) * ((cx * cy) * pxy[w] + (cx * cz) * pxz[w] + (cy * cz) * pyz[w]);
+          v = feq + (Real(1) - om[w]) * Real(4.5) * wi * qpi;
+          if constexpr (trace != 0) v += (wi * trace) * bulk[w];
+          if constexpr (recursive) {
+            // The projection w_i H_i a / |H|^2 onto each polynomial (its
+            // norm on this lattice), so the rebuilt moments are exact.
+            constexpr Real h0p = Real(hermite3::value<L>(i, 0, 1) / hermite3::norm<L>(0, 1));
+            constexpr Real h0m = Real(hermite3::value<L>(i, 0, -1) / hermite3::norm<L>(0, -1));
+            constexpr Real h1p = Real(hermite3::value<L>(i, 1, 1) / hermite3::norm<L>(1, 1));
+            constexpr Real h1m = Real(hermite3::value<L>(i, 1, -1) / hermite3::norm<L>(1, -1));
+            constexpr Real h2p = Real(hermite3::value<L>(i, 2, 1) / hermite3::norm<L>(2, 1));
+            constexpr Real h2m = Real(hermite3::value<L>(i, 2, -1) / hermite3::norm<L>(2, -1));
+            if constexpr (h0p != 0) v += (wi * h0p) * a3p[0][w];
+            if constexpr (h0m != 0) v += (wi * h0m) * a3m[0][w];
+            if constexpr (h1p != 0) v += (wi * h1p) * a3p[1][w];
+            if constexpr (h1m != 0) v += (wi * h1m) * a3m[1][w];
+            if constexpr (h2p != 0) v += (wi * h2p) * a3p[2][w];
+            if constexpr (h2m != 0) v += (wi * h2m) * a3m[2][w];
+            if constexpr (hermite3::normXyz<L>() > 0 && cx * cy * cz != 0)
+              v += Real(wi * cx * cy * cz / hermite3::normXyz<L>()) * a3xyz[w];
+          }
+        } else {
+          v = f[i][w] - om[w] * (f[i][w] - feq);
+        }
+        if constexpr (Forced) {
+          const Real cF = cx * Fx[w] + cy * Fy[w] + cz * Fz[w];
+          const Real uF = ux[w] * Fx[w] + uy[w] * Fy[w] + uz[w] * Fz[w];
+          v += (Real(1) - Real(0.5) * om[w]) * wi * (Real(3) * (cF - uF) + Real(9) * cu * cF);
+        }
+        f[i][w] = v;
+      }
+    });
   }
 }
 

@@ -7,6 +7,7 @@ const char* toString(CollisionModel m) {
     case CollisionModel::BGK: return "bgk";
     case CollisionModel::TRT: return "trt";
     case CollisionModel::Regularized: return "regularized";
+    case CollisionModel::RecursiveRegularized: return "recursive_regularized";
   }
   return "?";
 }

@@ -9,6 +9,11 @@ enum class CollisionModel : std::uint8_t {
   BGK,          // single relaxation time
   TRT,          // two relaxation times; the magic parameter fixes wall location
   Regularized,  // BGK on the Hermite-projected non-equilibrium: stable at high Re
+  // Not a case's choice: the kernel instantiation Fluid picks for
+  // Regularized with CollisionParams::recursive (one relaxation loop per
+  // instantiation: with both in one, GCC stopped inlining the kernel and
+  // it ran 3.5 times slower).
+  RecursiveRegularized,
 };
 
 const char* toString(CollisionModel m);
