@@ -102,13 +102,7 @@ Wave shearWave(double U0, MPI_Comm comm) {
   });
   auto mode = [&](double& amp, double& phase) {
     const auto g = gather(fluid);
-    double s = 0, c = 0;
-    for (long z = 0; z < g.cells[2]; ++z)
-      for (long y = 0; y < g.cells[1]; ++y)
-        for (long x = 0; x < N; ++x) {
-          s += g.uy[g.index(x, y, z)] * std::sin(k * double(x));
-          c += g.uy[g.index(x, y, z)] * std::cos(k * double(x));
-        }
+    const auto [s, c] = shearWaveSums(g, k);
     const double norm = 2.0 / double(g.uy.size());
     amp = std::hypot(s, c) * norm;
     phase = std::atan2(-c, s);

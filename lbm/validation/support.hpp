@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstddef>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace velarium::lbm::validation {
@@ -65,6 +66,20 @@ void setUniformForce(Fluid<L, Real>& fluid, const std::array<double, 3>& F) {
     Real* f = fluid.force(int(lb));
     for (int a = 0; a < 3; ++a) std::fill(f + a * cells, f + (a + 1) * cells, Real(F[a]));
   }
+}
+
+// The mode u_y ~ e^{i k x} of a gathered field, as the sums (sin, cos) of
+// u_y sin(k x) and u_y cos(k x) over all cells (a shear wave's amplitude
+// is their hypot, its phase their angle).
+inline std::pair<double, double> shearWaveSums(const GlobalField& g, double k) {
+  double s = 0, c = 0;
+  for (long z = 0; z < g.cells[2]; ++z)
+    for (long y = 0; y < g.cells[1]; ++y)
+      for (long x = 0; x < g.cells[0]; ++x) {
+        s += g.uy[g.index(x, y, z)] * std::sin(k * double(x));
+        c += g.uy[g.index(x, y, z)] * std::cos(k * double(x));
+      }
+  return {s, c};
 }
 
 // Observed order from errors e1 at resolution n1 and e2 at n2 > n1.

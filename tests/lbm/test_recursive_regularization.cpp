@@ -34,14 +34,7 @@ double shearWaveDecay(const CollisionParams& cp, double carry) {
   });
   // Amplitude of the mode: |sum u_y e^{i k x}| (the wave travels with U).
   auto amplitude = [&] {
-    const auto g = velarium::lbm::validation::gather(fluid);
-    double s = 0, c = 0;
-    for (long z = 0; z < g.cells[2]; ++z)
-      for (long y = 0; y < g.cells[1]; ++y)
-        for (long x = 0; x < kN; ++x) {
-          s += g.uy[g.index(x, y, z)] * std::sin(k * double(x));
-          c += g.uy[g.index(x, y, z)] * std::cos(k * double(x));
-        }
+    const auto [s, c] = velarium::lbm::validation::shearWaveSums(velarium::lbm::validation::gather(fluid), k);
     return std::hypot(s, c);
   };
   const double nu = (cp.tau - 0.5) / 3, expected = nu * k * k;
