@@ -25,7 +25,8 @@
 // VELARIUM_ABL_BULK_TAU (fluid.bulk_relaxation_time), VELARIUM_ABL_TI (a
 // factor on the intensities), VELARIUM_ABL_UNIFORM (uniform inflow),
 // VELARIUM_ABL_START (start at u_ref instead of rest), VELARIUM_ABL_NU (the
-// viscosity, m^2/s), VELARIUM_ABL_WALL_DAMPING.
+// viscosity, m^2/s), VELARIUM_ABL_WALL_DAMPING, VELARIUM_ABL_PLAIN (the plain
+// regularized model instead of the recursive one).
 #include "lbm/inflow/synthetic_turbulence.hpp"
 #include "lbm/lattice.hpp"
 #include "lbm/options/fluid_case.hpp"
@@ -211,7 +212,8 @@ std::vector<io::CheckResult> atmosphericBoundaryLayer(const io::ValidationOption
     return std::sqrt(s / (H / 2));
   };
   const double dWall = deviation(wall.outlet), dBounce = deviation(bounce.outlet);
-  if (std::getenv("VELARIUM_ABL_TRACE")) {
+  const bool trace = std::getenv("VELARIUM_ABL_TRACE") != nullptr;
+  if (trace) {
     std::printf("z (m)   log    wf in  wf out  bb in  bb out\n");
     for (int z = 0; z < H; ++z)
       std::printf("%6.1f %6.3f %6.3f %6.3f %6.3f %6.3f\n", (z + 0.5) * dx,
@@ -220,7 +222,6 @@ std::vector<io::CheckResult> atmosphericBoundaryLayer(const io::ValidationOption
     std::printf("rms deviation from the log law, lower half, outlet: wall function %.4f, bounce-back %.4f\n", dWall,
                 dBounce);
   }
-  const bool trace = std::getenv("VELARIUM_ABL_TRACE") != nullptr;
   const std::string tag = "H=" + std::to_string(H) + " cells, z_ref=" + std::to_string(int(std::lround(zRef))) + " m: ";
   std::vector<io::CheckResult> out;
   out.push_back(io::relativeCheck(name, tag + "wall function: mean u(z_ref) at the outlet vs at the inlet",
