@@ -16,9 +16,9 @@
 // outlet profile's rms deviation from the log law over the lower half is
 // smaller with the wall function than with bounce-back (ratio < 1), and
 // the inflow turbulence (intensity 0.10/0.08/0.06, integral length
-// 40/25/20 m) on the plane 3.5 cells in, over one period of the frozen box:
-// sigma_i within 10 % (quick and --full at H = 32); L_i printed with
-// VELARIUM_ABL_TRACE.
+// 40/25/20 m) on the plane 3.5 cells in, over one period of the frozen box,
+// about the local mean flow: sigma_i within 10 % (quick and --full), L_i
+// within 20 % (--full, H = 32).
 //
 // Study knobs (environment, with VELARIUM_ABL_TRACE; see the README):
 // VELARIUM_ABL_H (grid), VELARIUM_ABL_X0 (turbulence plane),
@@ -57,11 +57,10 @@ constexpr std::array<double, 3> kLengthScale{40, 25, 20};
 
 struct Profiles {
   std::vector<double> inlet, outlet;  // m/s, mean u per cell layer
-  // Study (VELARIUM_ABL_TRACE): the synthetic turbulence 3.5 cells behind the
-  // inlet (VELARIUM_ABL_X0 picks another plane), over one period of its frozen
-  // box: sigma_i / u_ref and the integral length scale (m) of each component,
-  // over rows 3 .. H-4 (the ground's and the top's first cells depart from
-  // the inlet's mean), about the inflow's mean.
+  // The synthetic turbulence 3.5 cells behind the inlet (VELARIUM_ABL_X0
+  // picks another plane), over one period of its frozen box: sigma_i / u_ref
+  // and the integral length scale (m) of each component, over rows 3 .. H-4
+  // (the ground's and the top's first cells), about the local mean flow.
   std::array<double, 3> intensity{}, lengthScale{};
   long station = 3;  // cells behind the inlet of that plane
 };
@@ -166,24 +165,39 @@ Profiles runBoundaryLayer(int H, bool wallFunction, double z0, double zRef, doub
   }
   p.station = stations[0];
   if (!study) return p;
-  // The inflow's mean: the log profile along x, nothing across.
+  // The local mean flow of row z: the fluid's mean over the span and the
+  // period, less the part of it the imposed turbulence carries itself (its
+  // streamwise-constant modes that are also constant across the span, which
+  // belong to L). Not the inflow's log profile: behind the inlet the flow
+  // adjusts to the ground, and its mean upward w (about 0.01 u_ref over
+  // the lower half) would count as turbulence, with an L of its own.
+  auto localMean = [&](int k) {
+    return [&, k](int z) { return turbulence.mean(k, z, z + 1) - imposed.mean(k, z, z + 1); };
+  };
+  // The inflow's mean (the log profile along x, nothing across), for the
+  // study's comparison.
   auto inflowMean = [&](int k) {
     return [&, k](int z) { return k == 0 ? uLat * in.wind.factor((z + 0.5) * dx) : 0.0; };
   };
   for (int z = 0; z < H && trace; ++z) {
     std::printf("%s ground, row %2d: sigma/u_ref, L (m):", wallFunction ? "wall-function" : "bounce-back", z);
     for (int k = 0; k < 3; ++k) {
-      const auto [sigma, fraction] = turbulence.sigmaAndLengthFraction(k, z, z + 1, inflowMean(k));
+      const auto [sigma, fraction] = turbulence.sigmaAndLengthFraction(k, z, z + 1, localMean(k));
       std::printf("  %c %.4f %.2f", "uvw"[k], sigma / uLat, fraction * box.boxLength() * dx);
     }
+    std::printf("   mean - inflow mean:");
+    for (int k = 0; k < 3; ++k) std::printf(" %c %+.5f", "uvw"[k], (localMean(k)(z) - inflowMean(k)(z)) / uLat);
     std::printf("\n");
   }
   for (int k = 0; k < 3 && trace; ++k) {
-    const auto [sigma, fraction] = imposed.sigmaAndLengthFraction(k, 3, H - 3, [](int) { return 0.0; });
-    std::printf("imposed %c: sigma/u_ref %.4f, L %.2f m\n", "uvw"[k], sigma / uLat, fraction * box.boxLength() * dx);
+    const auto [sigmaImposed, fractionImposed] = imposed.sigmaAndLengthFraction(k, 3, H - 3, [](int) { return 0.0; });
+    const auto [sigmaInflow, fractionInflow] = turbulence.sigmaAndLengthFraction(k, 3, H - 3, inflowMean(k));
+    std::printf("%c: imposed sigma/u_ref %.4f, L %.2f m; fluid about the inflow's mean %.4f, L %.2f m\n", "uvw"[k],
+                sigmaImposed / uLat, fractionImposed * box.boxLength() * dx, sigmaInflow / uLat,
+                fractionInflow * box.boxLength() * dx);
   }
   for (int k = 0; k < 3; ++k) {
-    const auto [sigma, fraction] = turbulence.sigmaAndLengthFraction(k, 3, H - 3, inflowMean(k));
+    const auto [sigma, fraction] = turbulence.sigmaAndLengthFraction(k, 3, H - 3, localMean(k));
     p.intensity[k] = sigma / uLat;  // lattice velocities: u_ref is uLat
     p.lengthScale[k] = fraction * box.boxLength() * dx;
   }
@@ -230,13 +244,17 @@ std::vector<io::CheckResult> atmosphericBoundaryLayer(const io::ValidationOption
                            tag + "rms deviation from the log law (outlet, lower half), wall function / bounce-back",
                            dBounce > 0 ? dWall / dBounce : 1.0, 0.999));
   // The synthetic turbulence near the inlet (issue 4: intensity within 10 %
-  // of the targets), over rows 3 .. H-4 of the plane 3.5 cells in, one
-  // period of the frozen box. The integral lengths are printed, not checked:
-  // at H = 32 L_w is 23 % long (README); turbulent-inflow checks them.
+  // and integral length within 20 % of the targets), over rows 3 .. H-4 of
+  // the plane 3.5 cells in, one period of the frozen box, about the local
+  // mean flow. The lengths are checked from H = 32 on (--full), where they
+  // span 4-8 cells; at H = 16 (2-4 cells) the grid does not carry them.
   const std::string at = tag + "turbulence " + std::to_string(wall.station) + ".5 cells in: ";
   for (int k = 0; k < 3; ++k)
     out.push_back(io::relativeCheck(name, at + "sigma_" + std::string(1, "uvw"[k]) + "/u_ref", wall.intensity[k],
                                     std::array{0.10, 0.08, 0.06}[k], 0.10));
+  for (int k = 0; k < 3 && H >= 32; ++k)
+    out.push_back(io::relativeCheck(name, at + "integral length L_" + std::string(1, "uvw"[k]) + " (m)",
+                                    wall.lengthScale[k], kLengthScale[k], 0.20));
   if (trace)
     for (int k = 0; k < 3; ++k)
       std::printf("wall function, %c at x = %ld.5 cells: sigma/u_ref %.4f (target %.2f), L %.2f m (target %.1f)\n",

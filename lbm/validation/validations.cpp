@@ -32,7 +32,7 @@ std::vector<io::Validation> validations() {
        turbulentInflow},
       {"atmospheric-boundary-layer",
        "empty-domain ABL, log inlet over rough ground: u(z_ref) inlet to outlet, log-law wall function vs bounce-back, "
-       "inflow turbulence intensity 3.5 cells in",
+       "inflow turbulence intensity (and, --full, integral length) 3.5 cells in",
        atmosphericBoundaryLayer},
       {"high-re-stability",
        "square prism in 20 m/s wind, Re=1.3e7, regularized+Smagorinsky LES: no NaN, speed, mass, c_D (50 flow-throughs --full)",
