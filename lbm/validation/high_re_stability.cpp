@@ -1,8 +1,8 @@
 // Stability of LES at wind-engineering Reynolds numbers (issue 4): a square
 // prism D = 10 m across a uniform 20 m/s wind of air (nu = 1.5e-5 m^2/s),
 // Re = U D / nu = 1.3e7, on a grid of 6 cells per D, so the boundary layers
-// and most of the wake are sub-grid: regularized collision + Smagorinsky
-// (C_s = 0.14) at tau - 1/2 = 1.4e-7. The prism spans a periodic y (2.7 D);
+// and most of the wake are sub-grid: regularized collision (plain, then
+// recursive) + Smagorinsky (C_s = 0.14) at tau - 1/2 = 1.4e-7. The prism spans a periodic y (2.7 D);
 // slip planes at z 10.7 D apart (blockage 9.4 %); velocity inlet 4 D in
 // front, pressure outlet with a 2 D sponge 11 D behind; impulsive start
 // from the uniform wind. Built from a FluidCase through makeFluidSolver, the
@@ -40,11 +40,12 @@ constexpr double kD = 10, kU = 20, kNu = 1.5e-5, kRho = 1.2;
 
 // cellsPerD: 6 for the checks; VELARIUM_HRS_CELLS (a multiple of 2) scales
 // the whole grid for a resolution study.
-FluidCase prismInWind(int cellsPerD) {
+FluidCase prismInWind(int cellsPerD, bool recursive) {
   const int Lx = 16 * cellsPerD, Ly = 16 * cellsPerD / 6, Lz = 64 * cellsPerD / 6;
   const double dx = kD / cellsPerD;
   FluidCase c;
   c.collision.model = CollisionModel::Regularized;
+  c.collision.recursive = recursive;
   c.collision.les = true;
   c.collision.smagorinsky = 0.14;
   c.blockSize = Ly % 16 == 0 && Lz % 16 == 0 ? 16 : 8;
@@ -93,11 +94,14 @@ double meanDensity(const FluidSolver& solver, MPI_Comm comm) {
 
 }  // namespace
 
-std::vector<io::CheckResult> highReStability(const io::ValidationOptions& options) {
+namespace {
+
+// One run of the prism with the plain or the recursive regularized model; its checks.
+void runPrism(const io::ValidationOptions& options, bool recursive, std::vector<io::CheckResult>& out) {
   const std::string name = "high-re-stability";
   const char* cellsEnv = std::getenv("VELARIUM_HRS_CELLS");
   const int cellsPerD = cellsEnv ? std::atoi(cellsEnv) : 6;
-  const FluidCase c = prismInWind(cellsPerD);
+  const FluidCase c = prismInWind(cellsPerD, recursive);
   const auto solver = makeFluidSolver(c, options.comm);
   const int flowThroughs = options.full ? 50 : 3;
   const long perFlowThrough = std::lround(c.cells[0] / 0.1);
@@ -140,9 +144,8 @@ std::vector<io::CheckResult> highReStability(const io::ValidationOptions& option
   const double nan = std::numeric_limits<double>::quiet_NaN();
   const double cd = finite && cdSamples ? cdSum / cdSamples : nan;
   char tag[160];
-  std::snprintf(tag, sizeof tag, "square prism Re=%.2g, D=%d cells, %d flow-throughs: ", kU * kD / kNu, cellsPerD,
-                flowThroughs);
-  std::vector<io::CheckResult> out;
+  std::snprintf(tag, sizeof tag, "%s, square prism Re=%.2g, D=%d cells, %d flow-throughs: ",
+                recursive ? "recursive regularized" : "regularized", kU * kD / kNu, cellsPerD, flowThroughs);
   out.push_back(boundCheck(name, std::string(tag) + "non-finite cells (0: none)", finite ? 0.0 : 1.0, 0.0));
   out.push_back(boundCheck(name, std::string(tag) + "largest lattice speed", finite ? maxSpeed : nan, 0.3));
   out.push_back(boundCheck(name, std::string(tag) + "largest relative mass change", finite ? maxMassChange : nan, 0.01));
@@ -154,6 +157,16 @@ std::vector<io::CheckResult> highReStability(const io::ValidationOptions& option
                                     2.1, 0.25));
   else if (int rank = 0; MPI_Comm_rank(options.comm, &rank) == MPI_SUCCESS && rank == 0)
     std::printf("%smean c_D %.4f (c_f,0 = 2.1; checked with --full)\n", tag, cd);
+}
+
+}  // namespace
+
+// Both high-Re models a case can choose: the plain regularized one and the
+// recursive one the shipped wind cases use.
+std::vector<io::CheckResult> highReStability(const io::ValidationOptions& options) {
+  std::vector<io::CheckResult> out;
+  runPrism(options, false, out);
+  runPrism(options, true, out);
   return out;
 }
 

@@ -35,7 +35,7 @@ std::vector<io::Validation> validations() {
        "inflow turbulence intensity (and, --full, integral length) 3.5 cells in",
        atmosphericBoundaryLayer},
       {"high-re-stability",
-       "square prism in 20 m/s wind, Re=1.3e7, regularized+Smagorinsky LES: no NaN, speed, mass, c_D (50 flow-throughs --full)",
+       "square prism in 20 m/s wind, Re=1.3e7, regularized and recursive regularized + Smagorinsky LES: no NaN, speed, mass, c_D (50 flow-throughs --full)",
        highReStability},
   };
 }
