@@ -81,7 +81,7 @@ int runFluidCase(const io::Config& config, const RunOptions& options, MPI_Comm c
   if (rank == 0) {
     std::printf("velarium: %s, %ld cells (%d x %d x %d), %s %s %s%s, tau %.4f, Mach %.3f, dt %.4g s, %ld steps, %d rank(s) x %d thread(s)\n",
                 options.caseLabel.c_str(), long(cells), fc.cells[0], fc.cells[1], fc.cells[2], fc.lattice.c_str(),
-                fc.precision.c_str(), lbm::toString(fc.collision.model), fc.collision.les ? "+les" : "",
+                fc.precision.c_str(), lbm::toString(fc.collision.effectiveModel()), fc.collision.les ? "+les" : "",
                 units.tau(), units.mach(), dt, endStep, ranks, omp_get_max_threads());
     std::fflush(stdout);
   }
@@ -105,7 +105,7 @@ int runFluidCase(const io::Config& config, const RunOptions& options, MPI_Comm c
         msg << "the fluid diverged at step " << s << " (t = " << fluid->time() << " s): "
             << (std::isnan(speed) ? "non-finite values" : "lattice speed " + std::to_string(speed) + " > 0.4")
             << "; likely cause: too coarse a grid for the Reynolds number or too large a time step. Refine fluid.dx, "
-               "lower fluid.mach, or use fluid.collision: regularized with fluid.les: true. The last good checkpoint "
+               "lower fluid.mach, or use fluid.collision: recursive_regularized with fluid.les: true. The last good checkpoint "
                "(if any) is kept in "
             << dir.file("checkpoint.h5").string();
         throw RunError(msg.str());
@@ -135,7 +135,7 @@ int runFluidCase(const io::Config& config, const RunOptions& options, MPI_Comm c
     summary.set("threads", omp_get_max_threads());
     summary.set("lattice", fc.lattice);
     summary.set("precision", fc.precision);
-    summary.set("collision", lbm::toString(fc.collision.model));
+    summary.set("collision", lbm::toString(fc.collision.effectiveModel()));
     summary.set("tau", units.tau());
     summary.set("mach", units.mach());
     summary.set("share.fluid", wall > 0 ? fluidSeconds / wall : 0.0);

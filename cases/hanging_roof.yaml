@@ -21,14 +21,18 @@
 # the fluid layer a kernel wide that the sheet drags along loaded the span
 # with 344 N in the first 0.1 s of the ramp and compressed the lee half
 # until its Newton failed in window 0 (tests/app/showcase_cases.sh).
-# Measured (free slip, coarse: --set fluid.dx=0.5 --set fluid.block_size=4
-# --set immersed_boundary.pressure_offset=1.5 --set time.end=3): 3 s in
-# 7.2 min on one loaded core, 672 coupling iterations in 30 windows (22.4
-# per window, 5 in the first, ~30 at full wind); mid-span up 0.07 m at
-# 0.8 s, then down to -0.45 m at 3 s under a net load of -10.8 kN (-1.3 q
-# over the roof; the integrated pressure jump at the probes, 3 cells off,
-# gives -3.8 kN: this grid is too coarse for the probes). Without the
-# seed's walls under the roof both faces are in the stream, so the sagging
+# Measured (free slip, recursive regularized, coarse: --set fluid.dx=0.5
+# --set fluid.block_size=4 --set immersed_boundary.pressure_offset=1.5
+# --set time.end=3; 2026-12-21): 3 s in 4.0 min on one shared core, 707
+# coupling iterations in 30 windows (23.6 per window, 5 in the first, 27-35
+# around 0.8-1.0 s); mid-span up 0.061 m at 0.9 s, then down to -0.45 m at
+# 3 s under a net load of -11.1 kN (-1.3 q over the roof; the integrated
+# pressure jump at the probes, 3 cells off, gives -3.85 kN: this grid is too
+# coarse for the probes). The plain regularized model gives the same within
+# 3 % (692 iterations, -0.446 m, -10.85 kN); the shipped wind cases use the
+# recursive one because the plain one grows a spanwise noise in sheared flow
+# at the air's viscosity (lbm/validation/README.md, atmospheric boundary
+# layer). Without the seed's walls under the roof both faces are in the stream, so the sagging
 # roof is pushed down, not lifted as in the seed. The wind ramps up over
 # 3 s, as the seed's runs start from a developed flow.
 case:
@@ -44,7 +48,7 @@ fluid:
   density: 1.2
   reference_velocity: 30
   mach: 0.1
-  collision: regularized
+  collision: recursive_regularized
   les: true
   block_size: 8
 domain:

@@ -33,7 +33,7 @@ fluid:
   density: 1.2
   reference_velocity: 40
   mach: 0.1
-  collision: regularized
+  collision: recursive_regularized
   les: true
   block_size: 16
 domain:

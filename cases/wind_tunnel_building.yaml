@@ -16,7 +16,7 @@ fluid:
   viscosity: 1.5e-5
   reference_velocity: 40
   mach: 0.1
-  collision: regularized
+  collision: recursive_regularized
   les: true
   block_size: 16
 domain:

@@ -35,6 +35,12 @@ struct CollisionParams {
   // third-order Hermite terms the lattice supports, the latter from the
   // second-order ones, a3 = u a2 + ... (more stable at tau -> 1/2).
   bool recursive = false;
+
+  // The model as a case names it (fluid.collision): recursive_regularized
+  // for Regularized with recursive.
+  CollisionModel effectiveModel() const {
+    return model == CollisionModel::Regularized && recursive ? CollisionModel::RecursiveRegularized : model;
+  }
 };
 
 }  // namespace velarium::lbm
