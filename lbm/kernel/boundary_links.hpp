@@ -27,7 +27,19 @@ void fillEdgeLinks(Block<Real>& b, const BlockShape& s, std::size_t first, std::
   const std::size_t cells = s.cells;
   BoundaryView<Real> bv(b, cells);
   auto pop = [&](int i) { return b.pop(i, cells); };
-  for (const EdgeLink& l : std::span(b.edgeLinks).subspan(first, last - first)) {
+  // The slots a link reads and writes are scattered over Q arrays and three
+  // planes (at an inlet or outlet face one link per run): fetched a few
+  // links ahead, so the misses overlap instead of queueing (the kernel reads
+  // those lines next; perf had the fill's stores waiting). Prefetching the
+  // boundary values too (inlet velocity, outlet density) gained nothing.
+  constexpr std::size_t ahead = 8;
+  for (std::size_t k = first; k < last; ++k) {
+    if (k + ahead < last) {
+      const EdgeLink& a = b.edgeLinks[k + ahead];
+      __builtin_prefetch(pop(a.dir) + a.far, 1);
+      __builtin_prefetch(pop(L::opposite[a.dir]) + a.cell, 0);
+    }
+    const EdgeLink& l = b.edgeLinks[k];
     const int i = l.dir, o = L::opposite[i], len = l.length;
     const std::ptrdiff_t x = l.cell, far = l.far;
     Real* __restrict out = pop(i) + far;

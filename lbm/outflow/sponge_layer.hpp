@@ -163,32 +163,50 @@ void SpongeLayer<L, Real>::applyPlane(Fluid<L, Real>& fluid, int lb, int z) cons
   Real* pops = fluid.blocks()[std::size_t(lb)].f.data();
   // Per cell: the moments, the target, then each population relaxed toward
   // its equilibrium, lane by lane over a run (the arithmetic of one cell
-  // alone is the same).
+  // alone is the same). The lanes always span kRun cells from the run's
+  // first, so the loops have a fixed trip count and vectorize (with a
+  // run-dependent count they compiled to scalar code, 3.8 % of the wind
+  // tunnel's time); lanes past the run load whatever is there (inside the
+  // block's arrays: the ghost layer and the next row follow) and store it
+  // back unchanged, in this thread, before the kernel sweeps the plane. The
+  // run two ahead is prefetched (its Q lines are on Q pages).
+  constexpr std::size_t ahead = 2;
   for (std::size_t q = first; q < last; ++q) {
+    if (q + ahead < last) {
+      const Real* g = pops + runs_[q + ahead].index;
+      for (int i = 0; i < L::Q; ++i) __builtin_prefetch(g + std::size_t(i) * n, 1);
+    }
     const Run& r = runs_[q];
     Real* f = pops + r.index;
     const Cell* c = cells_.data() + r.first;
     const int m = r.count;
-    double drho[kRun] = {}, j[3][kRun] = {}, u[3][kRun], usq[kRun], rate[kRun];
+    alignas(64) double v[L::Q][kRun];
+    alignas(64) double drho[kRun] = {}, j[3][kRun] = {}, u[3][kRun], usq[kRun], rate[kRun];
     for (int i = 0; i < L::Q; ++i)
-      for (int l = 0; l < m; ++l) {
-        const double v = f[std::size_t(i) * n + l];
-        drho[l] += v;
-        for (int a = 0; a < 3; ++a) j[a][l] += L::c[i][a] * v;
+#pragma GCC ivdep
+      for (int l = 0; l < kRun; ++l) v[i][l] = double(f[std::size_t(i) * n + l]);
+    for (int i = 0; i < L::Q; ++i)
+      for (int l = 0; l < kRun; ++l) {
+        drho[l] += v[i][l];
+        for (int a = 0; a < 3; ++a) j[a][l] += L::c[i][a] * v[i][l];
       }
-    for (int l = 0; l < m; ++l) {
+    for (int l = 0; l < kRun; ++l) {
+      const bool in = l < m;
       const double rho = 1 + drho[l];
-      for (int a = 0; a < 3; ++a) u[a][l] = c[l].hasTarget ? double(c[l].u[a]) : j[a][l] / rho;
+      for (int a = 0; a < 3; ++a) u[a][l] = in && c[l].hasTarget ? double(c[l].u[a]) : in ? j[a][l] / rho : 0.0;
       usq[l] = u[0][l] * u[0][l] + u[1][l] * u[1][l] + u[2][l] * u[2][l];
-      rate[l] = std::min(1.0, 4.0 * double(c[l].sigma));  // every fourth step
+      rate[l] = in ? std::min(1.0, 4.0 * double(c[l].sigma)) : 0.0;  // every fourth step
     }
     for (int i = 0; i < L::Q; ++i)
-      for (int l = 0; l < m; ++l) {
+      for (int l = 0; l < kRun; ++l) {
         const double cu = L::c[i][0] * u[0][l] + L::c[i][1] * u[1][l] + L::c[i][2] * u[2][l];
         const double feq = L::w[i] * (rho_ - 1 + rho_ * (3 * cu + 4.5 * cu * cu - 1.5 * usq[l]));
-        Real& v = f[std::size_t(i) * n + l];
-        v = Real(double(v) - rate[l] * (double(v) - feq));
+        const double relaxed = v[i][l] - rate[l] * (v[i][l] - feq);
+        v[i][l] = l < m ? relaxed : v[i][l];
       }
+    for (int i = 0; i < L::Q; ++i)
+#pragma GCC ivdep
+      for (int l = 0; l < kRun; ++l) f[std::size_t(i) * n + l] = Real(v[i][l]);
   }
 }
 
