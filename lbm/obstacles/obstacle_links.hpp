@@ -222,7 +222,18 @@ void ObstacleLinks<L, Real>::apply(Fluid<L, Real>& fluid) {
   for (std::size_t lb = 0; lb < blocks.size(); ++lb) {
     Real* f = blocks[lb].f.data();
     const Real* force = blocks[lb].force.empty() ? nullptr : blocks[lb].force.data();
-    for (const Link& l : links_[lb]) {
+    // The links' slots, read cold after the step: fetched 8 links ahead so
+    // the misses overlap.
+    const std::vector<Link>& blockLinks = links_[lb];
+    constexpr std::size_t ahead = 8;
+    for (std::size_t k = 0; k < blockLinks.size(); ++k) {
+      if (k + ahead < blockLinks.size()) {
+        const Link& n = blockLinks[k + ahead];
+        __builtin_prefetch(f + std::size_t(L::opposite[n.dir]) * cells + n.cell, 1);
+        __builtin_prefetch(f + std::size_t(n.dir) * cells + n.cell, 0);
+        __builtin_prefetch(f + std::size_t(L::opposite[n.dir]) * cells + n.upstream, 0);
+      }
+      const Link& l = blockLinks[k];
       const int i = l.dir, o = L::opposite[i];
       Real* slotI = f + std::size_t(i) * cells;
       Real* slotO = f + std::size_t(o) * cells;
@@ -243,7 +254,7 @@ void ObstacleLinks<L, Real>::apply(Fluid<L, Real>& fluid) {
         const Real p = Real(1) + q;
         const Real k1 = (Real(1) - Real(2) * q - Real(2) * q * q) / (p * p), k2 = q * q / (p * p);
         v = a + k1 * (upstream1 - back1) + k2 * (upstream2 - backUp);
-        Real& odd = odd_[lb][std::size_t(&l - links_[lb].data())];
+        Real& odd = odd_[lb][k];
         // n_i^- = (f_i^- - f~_i^- + (1 - lambda-/2) S_i^-)/lambda-, with Guo's odd source S_i^- = 3 w_i c_i.F.
         Real source = 0;
         if (force)
