@@ -179,9 +179,14 @@ TEST(PlaneHook, SweptPlanesHoldTheirFinalPopulations) {
     // One thread: every plane 2..n-1 of every block; more: all but the
     // planes next to the ends of a thread's share (at most 2 per end).
     const long all = 6L * nb * (n - 2);
-    if (threads == 1) EXPECT_EQ(calls, all);
-    else EXPECT_GE(calls, all - 6L * 2 * (threads - 1));
-    if (threads == 5) EXPECT_LT(calls, all);  // the split inside blocks happened
+    if (threads == 1) {
+      EXPECT_EQ(calls, all);
+    } else {
+      EXPECT_GE(calls, all - 6L * 2 * (threads - 1));
+    }
+    if (threads == 5) {
+      EXPECT_LT(calls, all);  // the split inside blocks happened
+    }
     EXPECT_GT(compared, 0);
   }
 }
