@@ -2,10 +2,10 @@
 // prism D = 10 m across a uniform 20 m/s wind of air (nu = 1.5e-5 m^2/s),
 // Re = U D / nu = 1.3e7, on a grid of 6 cells per D, so the boundary layers
 // and most of the wake are sub-grid: regularized collision (plain, then
-// recursive) + Smagorinsky (C_s = 0.14) at tau - 1/2 = 1.4e-7. The prism spans a periodic y (2.7 D);
-// slip planes at z 10.7 D apart (blockage 9.4 %); velocity inlet 4 D in
-// front, pressure outlet with a 2 D sponge 11 D behind; impulsive start
-// from the uniform wind. Built from a FluidCase through makeFluidSolver, the
+// recursive) + Smagorinsky (C_s = 0.14) at tau - 1/2 = 1.4e-7. The prism
+// spans a periodic y (2.7 D); slip planes at z 10.7 D apart (blockage
+// 9.4 %); velocity inlet 4 D in front, pressure outlet with a 2 D sponge
+// 11 D behind; impulsive start from the uniform wind. Built from a FluidCase through makeFluidSolver, the
 // path a case file takes.
 //
 // Quick: 3 flow-through times (L/U of the 16 D domain); --full: 50. Checks
@@ -91,10 +91,6 @@ double meanDensity(const FluidSolver& solver, MPI_Comm comm) {
   MPI_Allreduce(MPI_IN_PLACE, sum, 2, MPI_DOUBLE, MPI_SUM, comm);
   return sum[0] / sum[1];
 }
-
-}  // namespace
-
-namespace {
 
 // One run of the prism with the plain or the recursive regularized model; its checks.
 void runPrism(const io::ValidationOptions& options, bool recursive, std::vector<io::CheckResult>& out) {
