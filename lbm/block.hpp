@@ -39,6 +39,8 @@ struct Block {
   AlignedBuffer<Real> boundary;        // ux, uy, uz, rho arrays or empty (see kernel)
   AlignedBuffer<Real> lesScale;        // wall-damped LES: (l / C_s dx)^2 per cell, or empty (undamped)
   std::vector<std::uint8_t> bulkChunk;  // per SIMD chunk of each interior row (y,z): all its cells fluid (vector path)
+  std::vector<std::uint8_t> hookedChunk;  // per chunk (ChunkLayout, last one of a row may be short): a pass
+                                          // changes it in the even step (Fluid::hookChunk), or empty
   std::vector<EdgeLink> edgeLinks;     // links of vector-path cells to non-fluid cells, plane by plane
   std::vector<std::size_t> edgeLinkPlane;  // edgeLinks of plane z: [edgeLinkPlane[z - 1], edgeLinkPlane[z])
   std::vector<std::int64_t> boundaryCells;  // cells of type Velocity or Pressure (their values are refreshed)

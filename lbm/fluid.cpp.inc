@@ -225,7 +225,8 @@ void Fluid<L, Real>::initialize(
 namespace {
 
 template <class L, class Real, CollisionModel M, bool LES, bool Forced>
-void planeFor(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k, int z, bool odd) {
+void planeFor(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k, int z, bool odd,
+              const ChunkPass<Real>* chunkPass, int lb) {
   if (odd) {
     // The plane's edge links around its own kernel, while its populations
     // are in cache (each link's slots belong to that link alone).
@@ -234,28 +235,37 @@ void planeFor(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& 
     updatePlane<L, Real, M, LES, Forced, true>(b, s, k, z);
     redirectEdgeLinks<L, Real>(b, s, first, last);
   } else {
-    updatePlane<L, Real, M, LES, Forced, false>(b, s, k, z);
+    updatePlane<L, Real, M, LES, Forced, false>(b, s, k, z, chunkPass, lb);
   }
 }
 
 template <class L, class Real, CollisionModel M>
-void planeForModel(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k, int z, bool odd, bool les) {
+void planeForModel(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k, int z, bool odd, bool les,
+                   const ChunkPass<Real>* chunkPass, int lb) {
   const bool forced = !b.force.empty();
   if (les) {
-    if (forced) planeFor<L, Real, M, true, true>(b, s, k, z, odd);
-    else planeFor<L, Real, M, true, false>(b, s, k, z, odd);
+    if (forced) planeFor<L, Real, M, true, true>(b, s, k, z, odd, chunkPass, lb);
+    else planeFor<L, Real, M, true, false>(b, s, k, z, odd, chunkPass, lb);
   } else {
-    if (forced) planeFor<L, Real, M, false, true>(b, s, k, z, odd);
-    else planeFor<L, Real, M, false, false>(b, s, k, z, odd);
+    if (forced) planeFor<L, Real, M, false, true>(b, s, k, z, odd, chunkPass, lb);
+    else planeFor<L, Real, M, false, false>(b, s, k, z, odd, chunkPass, lb);
   }
 }
 
 }  // namespace
 
 template <class L, class Real>
+void Fluid<L, Real>::hookChunk(int localBlock, std::size_t chunk) {
+  auto& flags = blocks_[std::size_t(localBlock)].hookedChunk;
+  if (flags.empty()) flags.assign(chunkLayout().perBlock(), 0);
+  flags.at(chunk) = 1;
+}
+
+template <class L, class Real>
 void Fluid<L, Real>::runKernels(bool odd, const StepHooks& hooks) {
   const PlaneHook* beforeNatural = !odd && hooks.beforeNaturalPlane ? &hooks.beforeNaturalPlane : nullptr;
   const PlaneHook* beforePlane = hooks.beforePlane ? &hooks.beforePlane : nullptr;
+  const ChunkHook* beforeChunk = !odd && hooks.beforeNaturalChunk ? &hooks.beforeNaturalChunk : nullptr;
   const SweptHook* afterSwept = hooks.afterSwept ? &hooks.afterSwept : nullptr;
   const KernelConstants<Real> k(collision_);
   const int n = shape_.n;
@@ -276,12 +286,18 @@ void Fluid<L, Real>::runKernels(bool odd, const StepHooks& hooks) {
       if (beforeNatural) (*beforeNatural)(lb, z);
       if (beforePlane) (*beforePlane)(lb, z);
       switch (model) {
-        case CollisionModel::BGK: planeForModel<L, Real, CollisionModel::BGK>(b, shape_, k, z, odd, les); break;
-        case CollisionModel::TRT: planeForModel<L, Real, CollisionModel::TRT>(b, shape_, k, z, odd, les); break;
+        case CollisionModel::BGK:
+          planeForModel<L, Real, CollisionModel::BGK>(b, shape_, k, z, odd, les, beforeChunk, lb);
+          break;
+        case CollisionModel::TRT:
+          planeForModel<L, Real, CollisionModel::TRT>(b, shape_, k, z, odd, les, beforeChunk, lb);
+          break;
         case CollisionModel::Regularized:
         case CollisionModel::RecursiveRegularized:
-          if (k.recursive) planeForModel<L, Real, CollisionModel::RecursiveRegularized>(b, shape_, k, z, odd, les);
-          else planeForModel<L, Real, CollisionModel::Regularized>(b, shape_, k, z, odd, les);
+          if (k.recursive)
+            planeForModel<L, Real, CollisionModel::RecursiveRegularized>(b, shape_, k, z, odd, les, beforeChunk, lb);
+          else
+            planeForModel<L, Real, CollisionModel::Regularized>(b, shape_, k, z, odd, les, beforeChunk, lb);
           break;
       }
       // Planes z - 2, z - 1 and z of this block are swept by this thread.

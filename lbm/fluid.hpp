@@ -3,6 +3,7 @@
 // cell types, optional force fields, boundary values, and the time step
 // (kernel + ghost exchange). Lattice units throughout (see lbm/units.hpp).
 #include "lbm/block.hpp"
+#include "lbm/chunk_ranges.hpp"
 #include "lbm/domain.hpp"
 #include "lbm/ghost_exchange.hpp"
 #include "lbm/kernel/collision_model.hpp"
@@ -53,6 +54,19 @@ class Fluid {
   // fetched 19 lines of each cell a second time (3-4 % of a step each).
   using PlaneHook = std::function<void(int localBlock, int z)>;
 
+  // Called in steps that read the natural slots (even time) for each SIMD
+  // chunk marked by hookChunk, just before the kernel collides it, by the
+  // thread that sweeps it: (local block, chunk (ChunkLayout), f, cells)
+  // with f[i * W + lane] the chunk's populations in their natural slots,
+  // W = simdLanes<Real>(), lanes 0..cells-1 inside the row. It may change
+  // them and nothing else; that is the same as changing those cells before
+  // the step. The passes that adjust a few scattered cells (inlet layer,
+  // wall function, sponge) run here on the values the kernel has loaded: as
+  // plane passes just before the kernel they fetched each cell's 19 lines
+  // out of order (inlet layer and sponge 5.7 % of the wind tunnel's time,
+  // now 2.7 %, lbm/README.md).
+  using ChunkHook = ChunkPass<Real>;
+
   // Called in every step for a local block's plane z (2..n-1) once the
   // kernel has swept planes z - 1, z and z + 1 of that block, by the thread
   // that swept all three (not for a plane whose neighbour plane another
@@ -69,6 +83,7 @@ class Fluid {
   // What a step calls around its planes (any may be empty).
   struct StepHooks {
     PlaneHook beforeNaturalPlane;  // even steps, see PlaneHook
+    ChunkHook beforeNaturalChunk;  // even steps, marked chunks, see ChunkHook
     // Every step, just before the kernel sweeps plane z (after
     // beforeNaturalPlane), by the thread that sweeps it: may write the force
     // entries of that plane's cells and nothing else (the kernel reads a
@@ -80,7 +95,11 @@ class Fluid {
 
   // Advance one time step (kernel on every local block, then ghost exchange).
   void step() { step(StepHooks{}); }
-  void step(const PlaneHook& beforeNaturalPlane) { step(StepHooks{beforeNaturalPlane, {}, {}}); }
+  void step(const ChunkHook& beforeNaturalChunk) {
+    StepHooks hooks;
+    hooks.beforeNaturalChunk = beforeNaturalChunk;
+    step(hooks);
+  }
   void step(const StepHooks& hooks);
   long time() const { return time_; }
   // Populations sit in their natural slots after an odd step (even time).
@@ -108,6 +127,9 @@ class Fluid {
   const std::vector<Block<Real>>& blocks() const { return blocks_; }
   const CollisionParams& collision() const { return collision_; }
   void setCollision(const CollisionParams& p) { collision_ = p; }
+  // Marks a chunk of a local block for StepHooks::beforeNaturalChunk.
+  void hookChunk(int localBlock, std::size_t chunk);
+  ChunkLayout chunkLayout() const { return ChunkLayout(shape_, simdLanes<Real>()); }
   // Rebuilds per-row bulk flags after cell types changed (e.g. obstacles).
   void classifyRows();
   // For checkpoints and rollback: the whole population state and clock.

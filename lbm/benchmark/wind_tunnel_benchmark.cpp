@@ -7,9 +7,6 @@
 #include "lbm/outflow/sponge_layer.hpp"
 #include "lbm/solver/case_geometry.hpp"
 
-#include <omp.h>
-
-#include <chrono>
 #include <cmath>
 #include <ctime>
 #include <stdexcept>
@@ -108,46 +105,38 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
     for (int i = 0; i < 4; ++i) bulk.step();
     double dt = seconds(t0, Clock::now()) / 4;
     MPI_Allreduce(MPI_IN_PLACE, &dt, 1, MPI_DOUBLE, MPI_MAX, comm);
-    steps = std::max(4L, long(2.0 / dt) / 2 * 2);
+    steps = std::max(4L, long(2.0 / dt));
   }
-  // The inlet layer and the sponge run inside the step, on each plane just
-  // before the kernel sweeps it (as CaseFluid::step does); their wall time
-  // is summed per thread.
-  struct alignas(64) ThreadTime {
-    double seconds = 0;
+  steps = (steps + 3) / 4 * 4;
+  // The inlet layer and the sponge run inside the step, on each chunk the
+  // kernel has loaded (as CaseFluid::step does), too finely to be timed
+  // call by call: their share is the difference to steps without them.
+  const typename Fluid<L, Real>::ChunkHook layers = [&](int lb, std::size_t chunk, Real* f, int) {
+    inlet.applyChunk(tunnel, lb, chunk, f);
+    sponge.applyChunk(tunnel, lb, chunk, f);
   };
-  std::vector<ThreadTime> layerTimes(static_cast<std::size_t>(omp_get_max_threads()));
-  bool timing = false;
-  const typename Fluid<L, Real>::PlaneHook layers = [&](int lb, int z) {
-    const auto a = std::chrono::steady_clock::now();
-    inlet.applyPlane(tunnel, lb, z);
-    sponge.applyPlane(tunnel, lb, z);
-    if (timing)
-      layerTimes[std::size_t(omp_get_thread_num())].seconds +=
-          std::chrono::duration<double>(std::chrono::steady_clock::now() - a).count();
-  };
-  auto tunnelStep = [&] {
+  auto tunnelStep = [&](bool withLayers) {
     sponge.prepare(tunnel);
-    tunnel.step(layers);
+    if (withLayers) tunnel.step(layers);
+    else tunnel.step();
   };
   for (int i = 0; i < 4; ++i) {  // warm-up
-    tunnelStep();
+    tunnelStep(true);
     links.apply(tunnel);
   }
-  timing = true;
-  // Interleaved in pairs of steps, so a change of machine load during the
-  // run affects both alike.
-  double bulkTime = 0, stepTime = 0, linkTime = 0;
-  for (long i = 0; i < steps; i += 2) {
+  // Interleaved in groups of four steps (the sponge acts in one step of
+  // four), so a change of machine load during the run affects all alike:
+  // the bulk, the tunnel, and the tunnel without its layers.
+  double bulkTime = 0, stepTime = 0, linkTime = 0, bareTime = 0;
+  for (long i = 0; i < steps; i += 4) {
     MPI_Barrier(comm);
     const auto a0 = Clock::now();
-    bulk.step();
-    bulk.step();
+    for (int k = 0; k < 4; ++k) bulk.step();
     MPI_Barrier(comm);
     bulkTime += seconds(a0, Clock::now());
-    for (int k = 0; k < 2; ++k) {
+    for (int k = 0; k < 4; ++k) {
       const auto a = Clock::now();
-      tunnelStep();
+      tunnelStep(true);
       const auto b = Clock::now();
       links.apply(tunnel);
       const auto d = Clock::now();
@@ -155,10 +144,15 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
       linkTime += seconds(b, d);
     }
     MPI_Barrier(comm);
+    for (int k = 0; k < 4; ++k) {
+      const auto a = Clock::now();
+      tunnelStep(false);
+      bareTime += seconds(a, Clock::now());
+      links.apply(tunnel);
+    }
+    MPI_Barrier(comm);
   }
   const double tunnelTime = stepTime + linkTime;
-  double layerTime = 0;
-  for (const auto& t : layerTimes) layerTime += t.seconds;
   r.cells = bulkDomain.allocatedCells();
   r.tunnelCells = domain.allocatedCells();
   r.steps = steps;
@@ -167,7 +161,7 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
   r.overhead = r.tunnelSecondsPerCell / r.bulkSecondsPerCell - 1;
   r.stepShare = stepTime / tunnelTime;
   r.obstacleShare = linkTime / tunnelTime;
-  r.layerShare = layerTime / tunnelTime;
+  r.layerShare = (stepTime - bareTime) / tunnelTime;
   long counts[2] = {long(links.size()), long(sponge.size())};
   MPI_Allreduce(MPI_IN_PLACE, counts, 2, MPI_LONG, MPI_SUM, comm);
   r.links = counts[0];

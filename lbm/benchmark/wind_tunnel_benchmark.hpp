@@ -20,17 +20,16 @@ struct WindTunnelBenchmarkOptions {
   CollisionParams collision{};
   int cells = 128;
   int blockSize = 32;
-  int steps = 0;  // 0: about two seconds per variant
+  int steps = 0;  // 0: about two seconds per variant; rounded up to a multiple of 4
 };
 
 struct WindTunnelBenchmarkResult {
   double bulkSecondsPerCell = 0, tunnelSecondsPerCell = 0;
   double overhead = 0;  // (tunnel - bulk) / bulk
   // Of the tunnel time: the step (kernel, ghost exchange, and the inlet layer
-  // and sponge that run inside it plane by plane), the obstacle links after
-  // it, and the part of the step spent in the inlet layer and sponge (wall
-  // clock of their plane calls: it includes the line fetches the kernel then
-  // finds in cache).
+  // and sponge that run inside it chunk by chunk), the obstacle links after
+  // it, and the part of the step spent in the inlet layer and sponge (the
+  // difference to steps without them, interleaved with the others).
   double stepShare = 0, obstacleShare = 0, layerShare = 0;
   long cells = 0, tunnelCells = 0, links = 0, spongeCells = 0, steps = 0;
 };

@@ -12,13 +12,14 @@
 // Kupershtokh 2004): f_i += f_i^eq(rho, u - du) - f_i^eq(rho, u).
 //
 // Applied in steps that read the natural slots (even time), for the two
-// steps since the last time, to each plane just before the kernel sweeps it
-// (Fluid::step's plane hook), so the layer's lines are fetched once.
+// steps since the last time, to the chunk of cells the kernel has just
+// loaded, before it collides them (Fluid::StepHooks::beforeNaturalChunk), so
+// the layer's lines are fetched once.
 #include "lbm/cell_populations.hpp"
 #include "lbm/fluid.hpp"
 #include "lbm/for_each_fluid_cell.hpp"
 #include "lbm/lattice.hpp"
-#include "lbm/plane_ranges.hpp"
+#include "lbm/chunk_ranges.hpp"
 
 #include <algorithm>
 #include <array>
@@ -36,27 +37,33 @@ class LogLawWall {
   LogLawWall() = default;
   // face: 0..5 (the ground, its cells beyond must be slip); z0Cells: the
   // roughness length in cells (0 < z0 < 1/2).
-  LogLawWall(const Fluid<L, Real>& fluid, int face, double z0Cells);
+  // Marks the layer's chunks in the fluid (Fluid::hookChunk).
+  LogLawWall(Fluid<L, Real>& fluid, int face, double z0Cells);
 
   bool empty() const { return cells_.empty(); }
   std::size_t size() const { return cells_.size(); }
-  // The cells of plane z of local block lb; from the plane hook of an even step.
+  // The layer's cells of one chunk of local block lb, f as the kernel holds
+  // it (Fluid::ChunkHook); from the chunk hook of an even step.
+  void applyChunk(int lb, std::size_t chunk, Real* f) const;
+  // The same on the cells of plane z in memory, between steps (natural slots).
   void applyPlane(Fluid<L, Real>& fluid, int lb, int z) const;
 
  private:
   struct Cell {
     std::int32_t block;
+    std::int32_t lane;  // in its chunk
     std::int64_t index;
   };
   std::vector<Cell> cells_;
-  PlaneRanges planes_;
+  ChunkLayout layout_;
+  ChunkRanges chunks_;
   int axis_ = 2;
   double logRatio_ = 1;  // ln(z_1 / z0)
 };
 
 template <class L, class Real>
-LogLawWall<L, Real>::LogLawWall(const Fluid<L, Real>& fluid, int face, double z0Cells)
-    : axis_(face / 2), logRatio_(std::log(0.5 / z0Cells)) {
+LogLawWall<L, Real>::LogLawWall(Fluid<L, Real>& fluid, int face, double z0Cells)
+    : layout_(fluid.chunkLayout()), axis_(face / 2), logRatio_(std::log(0.5 / z0Cells)) {
   const auto& s = fluid.shape();
   const auto global = fluid.domain().cells();
   const int side = face % 2 ? 1 : -1;
@@ -66,23 +73,23 @@ LogLawWall<L, Real>::LogLawWall(const Fluid<L, Real>& fluid, int face, double z0
     forEachFluidCell(b, s, [&](std::ptrdiff_t idx, const std::array<long, 3>& g) {
       if (g[axis_] != (face % 2 ? global[axis_] - 1 : 0)) return;
       if (!isSlip(b.type[idx + s.offset(c[0], c[1], c[2])])) return;
-      cells_.push_back({std::int32_t(lb), idx});
+      cells_.push_back({std::int32_t(lb), layout_.laneOf(idx), idx});
     });
   }
-  planes_ = PlaneRanges(s, fluid.blocks().size(), cells_.size(), [&](std::size_t k) { return cells_[k].block; },
+  chunks_ = ChunkRanges(layout_, fluid.blocks().size(), cells_.size(), [&](std::size_t k) { return cells_[k].block; },
                         [&](std::size_t k) { return cells_[k].index; });
+  for (const Cell& c : cells_) fluid.hookChunk(c.block, layout_.chunkOf(c.index));
 }
 
 template <class L, class Real>
-void LogLawWall<L, Real>::applyPlane(Fluid<L, Real>& fluid, int lb, int z) const {
-  const std::size_t first = planes_.begin(lb, z), last = planes_.end(lb, z);
+void LogLawWall<L, Real>::applyChunk(int lb, std::size_t chunk, Real* f) const {
+  const std::size_t first = chunks_.begin(lb, chunk), last = chunks_.end(lb, chunk);
   if (first == last) return;
-  const std::size_t n = fluid.shape().cells;
-  const double k2 = std::pow(kKarman / logRatio_, 2);
-  Real* pops = fluid.blocks()[std::size_t(lb)].f.data();
+  constexpr std::size_t W = simdLanes<Real>();
+  const double k2 = (kKarman / logRatio_) * (kKarman / logRatio_);
   for (std::size_t k = first; k < last; ++k) {
-    Real* f = pops + cells_[k].index;
-    const CellMoment m = cellMoment<L, Real>(f, n);
+    Real* cell = f + cells_[k].lane;
+    const CellMoment m = cellMoment<L, Real>(cell, W);
     const double rho = m.rho;
     double u[3] = {m.j[0] / rho, m.j[1] / rho, m.j[2] / rho};
     double ut[3] = {u[0], u[1], u[2]};
@@ -93,8 +100,16 @@ void LogLawWall<L, Real>::applyPlane(Fluid<L, Real>& fluid, int lb, int z) const
     const double du = std::min(speed, 2 * k2 * speed * speed);
     double un[3];
     for (int a = 0; a < 3; ++a) un[a] = u[a] - du * ut[a] / speed;
-    shiftEquilibrium<L, Real>(f, n, rho, u, un);
+    shiftEquilibrium<L, Real>(cell, W, rho, u, un);
   }
+}
+
+template <class L, class Real>
+void LogLawWall<L, Real>::applyPlane(Fluid<L, Real>& fluid, int lb, int z) const {
+  auto& b = fluid.blocks()[std::size_t(lb)];
+  for (std::size_t c = layout_.firstOfPlane(z); c < layout_.firstOfPlane(z + 1); ++c)
+    if (chunks_.begin(lb, c) != chunks_.end(lb, c))
+      onChunkInMemory<L::Q>(b, fluid.shape(), layout_, c, [&](Real* f, int) { applyChunk(lb, c, f); });
 }
 
 }  // namespace velarium::lbm

@@ -13,24 +13,26 @@
 // synthetic turbulence lost 16 % of sigma_u in the first cell (measured,
 // lbm/README.md). This pass restores the prescribed value cell by cell.
 //
-// Applied in steps that read the natural slots (even time), to each plane
-// just before the kernel sweeps it (Fluid::step's plane hook), so the cell's
-// lines are fetched once for both; as a separate pass after the step it
-// cost 3.6 % of the wind tunnel's time for its one cell per x row (19 lines
-// each). The target is the value the fluid stored for the velocity cell
-// across the face in this step (profile, gust and turbulence already
-// evaluated by refreshBoundaries at its start), so the pass costs one read
-// of it per cell. Between steps the layer therefore shows the state before
-// its shift. (The frozen field reaches the cell centre half a cell later;
-// delaying the target by that, through the boundary-value function, cost
-// 6-8 % of the wind tunnel's time and gave no better statistics: sigma_u
-// oscillates by about +-5 % over the first six cells either way,
-// lbm/validation/README.md.)
+// Applied in steps that read the natural slots (even time), to the chunk
+// of cells the kernel has just loaded, before it collides them
+// (Fluid::StepHooks::beforeNaturalChunk), so the pass costs no memory
+// traffic of its own. (As a pass after the step it cost 3.6 % of the wind
+// tunnel's time for its one cell per x row, 19 lines each; as a pass over
+// each plane just before the kernel, it and the sponge took 5.7 %, now 2.7 %,
+// lbm/README.md.) The
+// target is the value the fluid stored for the velocity cell across the face
+// in this step (profile, gust and turbulence already evaluated by
+// refreshBoundaries at its start), so the pass costs one read of it per
+// cell. Between steps the layer therefore shows the state before its shift.
+// (The frozen field reaches the cell centre half a cell later; delaying the
+// target by that, through the boundary-value function, cost 6-8 % of the
+// wind tunnel's time and gave no better statistics: sigma_u oscillates by
+// about +-5 % over the first six cells either way, lbm/validation/README.md.)
 #include "lbm/cell_populations.hpp"
 #include "lbm/fluid.hpp"
 #include "lbm/for_each_fluid_cell.hpp"
 #include "lbm/lattice.hpp"
-#include "lbm/plane_ranges.hpp"
+#include "lbm/chunk_ranges.hpp"
 
 #include <array>
 #include <cmath>
@@ -42,26 +44,32 @@ namespace velarium::lbm {
 template <class L, class Real>
 class InletLayer {
  public:
-  // faces: 0..5, velocity faces whose first fluid layer takes the value.
-  InletLayer(const Fluid<L, Real>& fluid, const std::vector<int>& faces);
+  // faces: 0..5, velocity faces whose first fluid layer takes the value;
+  // marks the layer's chunks in the fluid (Fluid::hookChunk).
+  InletLayer(Fluid<L, Real>& fluid, const std::vector<int>& faces);
 
   bool empty() const { return cells_.empty(); }
   std::size_t size() const { return cells_.size(); }
-  // The cells of plane z of local block lb; from the plane hook of an even step.
+  // The layer's cells of one chunk of local block lb, f as the kernel holds
+  // it (Fluid::ChunkHook); from the chunk hook of an even step.
+  void applyChunk(const Fluid<L, Real>& fluid, int lb, std::size_t chunk, Real* f) const;
+  // The same on the cells of plane z in memory, between steps (natural slots).
   void applyPlane(Fluid<L, Real>& fluid, int lb, int z) const;
 
  private:
   struct Cell {
     std::int32_t block;
+    std::int32_t lane;   // in its chunk
     std::int64_t index;
     std::int64_t ghost;  // the velocity cell across the face, same block
   };
   std::vector<Cell> cells_;
-  PlaneRanges planes_;
+  ChunkLayout layout_;
+  ChunkRanges chunks_;
 };
 
 template <class L, class Real>
-InletLayer<L, Real>::InletLayer(const Fluid<L, Real>& fluid, const std::vector<int>& faces) {
+InletLayer<L, Real>::InletLayer(Fluid<L, Real>& fluid, const std::vector<int>& faces) : layout_(fluid.chunkLayout()) {
   const auto& s = fluid.shape();
   const auto global = fluid.domain().cells();
   for (std::size_t lb = 0; lb < fluid.blocks().size(); ++lb) {
@@ -73,37 +81,47 @@ InletLayer<L, Real>::InletLayer(const Fluid<L, Real>& fluid, const std::vector<i
         const int c[3] = {a == 0 ? side : 0, a == 1 ? side : 0, a == 2 ? side : 0};
         const std::ptrdiff_t ghost = idx + s.offset(c[0], c[1], c[2]);
         if (CellType(b.type[ghost]) != CellType::Velocity || b.boundary.empty()) continue;
-        cells_.push_back({std::int32_t(lb), idx, ghost});
+        cells_.push_back({std::int32_t(lb), layout_.laneOf(idx), idx, ghost});
         break;
       }
     });
   }
-  planes_ = PlaneRanges(s, fluid.blocks().size(), cells_.size(), [&](std::size_t k) { return cells_[k].block; },
+  chunks_ = ChunkRanges(layout_, fluid.blocks().size(), cells_.size(), [&](std::size_t k) { return cells_[k].block; },
                         [&](std::size_t k) { return cells_[k].index; });
+  for (const Cell& c : cells_) fluid.hookChunk(c.block, layout_.chunkOf(c.index));
+}
+
+template <class L, class Real>
+void InletLayer<L, Real>::applyChunk(const Fluid<L, Real>& fluid, int lb, std::size_t chunk, Real* f) const {
+  const std::size_t first = chunks_.begin(lb, chunk), last = chunks_.end(lb, chunk);
+  if (first == last) return;
+  constexpr std::size_t W = simdLanes<Real>();
+  const std::size_t n = fluid.shape().cells;
+  const Real* boundary = fluid.blocks()[std::size_t(lb)].boundary.data();
+  // The targets sit on three lines per cell that nothing else of the even
+  // step reads: those of the cell a few chunks on are fetched ahead.
+  constexpr std::size_t ahead = 4;
+  if (last + ahead < cells_.size() && cells_[last + ahead].block == lb) {
+    const Real* next = boundary + cells_[last + ahead].ghost;
+    for (int a = 0; a < 3; ++a) __builtin_prefetch(next + std::size_t(a) * n, 0);
+  }
+  for (std::size_t k = first; k < last; ++k) {
+    const Cell& c = cells_[k];
+    const Real* bnd = boundary + c.ghost;
+    const double ub[3] = {double(bnd[0]), double(bnd[n]), double(bnd[2 * n])};
+    Real* cell = f + c.lane;
+    const CellMoment m = cellMoment<L, Real>(cell, W);
+    const double u[3] = {m.j[0] / m.rho, m.j[1] / m.rho, m.j[2] / m.rho};
+    shiftEquilibrium<L, Real>(cell, W, m.rho, u, ub);
+  }
 }
 
 template <class L, class Real>
 void InletLayer<L, Real>::applyPlane(Fluid<L, Real>& fluid, int lb, int z) const {
-  const std::size_t first = planes_.begin(lb, z), last = planes_.end(lb, z);
-  if (first == last) return;
-  const std::size_t n = fluid.shape().cells;
   auto& b = fluid.blocks()[std::size_t(lb)];
-  // One cell per x row, its Q populations on Q separate cache lines: fetched
-  // a few cells ahead so the misses overlap instead of queueing.
-  constexpr std::size_t ahead = 4;
-  for (std::size_t k = first; k < last; ++k) {
-    if (k + ahead < last) {
-      const Real* g = b.f.data() + cells_[k + ahead].index;
-      for (int i = 0; i < L::Q; ++i) __builtin_prefetch(g + std::size_t(i) * n, 1);
-    }
-    const Cell& c = cells_[k];
-    const Real* bnd = b.boundary.data() + c.ghost;
-    const double ub[3] = {double(bnd[0]), double(bnd[n]), double(bnd[2 * n])};
-    Real* f = b.f.data() + c.index;
-    const CellMoment m = cellMoment<L, Real>(f, n);
-    const double u[3] = {m.j[0] / m.rho, m.j[1] / m.rho, m.j[2] / m.rho};
-    shiftEquilibrium<L, Real>(f, n, m.rho, u, ub);
-  }
+  for (std::size_t c = layout_.firstOfPlane(z); c < layout_.firstOfPlane(z + 1); ++c)
+    if (chunks_.begin(lb, c) != chunks_.end(lb, c))
+      onChunkInMemory<L::Q>(b, fluid.shape(), layout_, c, [&](Real* f, int) { applyChunk(fluid, lb, c, f); });
 }
 
 }  // namespace velarium::lbm

@@ -25,6 +25,7 @@
 // path; their links to non-fluid neighbours are handled around it
 // (boundary_links.hpp).
 #include "lbm/block.hpp"
+#include "lbm/chunk_ranges.hpp"
 #include "lbm/kernel/collide.hpp"
 
 namespace velarium::lbm {
@@ -142,16 +143,21 @@ inline void storeCell(Block<Real>& b, const BlockShape& s, std::ptrdiff_t x, con
   });
 }
 
-template <class Real>
-constexpr int simdLanes() { return 64 / int(sizeof(Real)); }
-
-// Updates all interior rows of plane z of one block.
+// Updates all interior rows of plane z of one block. In an even step,
+// `chunkPass` (or null) is called for each chunk marked in b.hookedChunk:
+// on the vector path with the chunk the kernel has loaded, on the scalar path
+// with a copy of it written back before its cells are collided (in an even
+// step each cell's own slots are all the kernel reads, so either is the same
+// as changing the populations before the step).
 template <class L, class Real, CollisionModel M, bool LES, bool Forced, bool Odd>
-__attribute__((flatten)) void updatePlane(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k, int z) {
+__attribute__((flatten)) void updatePlane(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k, int z,
+                                          const ChunkPass<Real>* chunkPass = nullptr, int localBlock = 0) {
   constexpr int Q = L::Q;
   constexpr int W = simdLanes<Real>();
   const std::size_t cells = s.cells;
   const int n = s.n;
+  const int perRow = (n + W - 1) / W;
+  const std::uint8_t* hooked = !Odd && chunkPass && !b.hookedChunk.empty() ? b.hookedChunk.data() : nullptr;
   Real* __restrict pops[Q];
   for (int i = 0; i < Q; ++i) pops[i] = b.pop(i, cells);
   const Real* fx = Forced ? b.force.data() : nullptr;
@@ -164,7 +170,9 @@ __attribute__((flatten)) void updatePlane(Block<Real>& b, const BlockShape& s, c
   for (int y = 1; y <= n; ++y) {
     const std::ptrdiff_t row = s.index(1, y, z);
     const std::uint8_t* bulk = b.bulkChunk.data() + (std::size_t(z - 1) * n + (y - 1)) * chunks;
+    const std::size_t rowChunk = (std::size_t(z - 1) * n + std::size_t(y - 1)) * std::size_t(perRow);
     for (int x = 0; x < n; ++x) {
+      const bool hookedChunk = hooked && x % W == 0 && hooked[rowChunk + std::size_t(x / W)];
       if (x % W == 0 && x / W < chunks && bulk[x / W]) {
         const std::ptrdiff_t base = row + x;
         Real f[Q][W];
@@ -173,6 +181,16 @@ __attribute__((flatten)) void updatePlane(Block<Real>& b, const BlockShape& s, c
 #pragma GCC ivdep
           for (int w = 0; w < W; ++w) f[i][w] = src[w];
         });
+        if (hookedChunk) {
+          // Through a copy: f's address must not escape, or the compiler
+          // keeps f in memory for every chunk (the bulk kernel ran at half speed).
+          alignas(64) Real g[Q * W];
+          for (int i = 0; i < Q; ++i)
+            for (int w = 0; w < W; ++w) g[i * W + w] = f[i][w];
+          (*chunkPass)(localBlock, rowChunk + std::size_t(x / W), g, W);
+          for (int i = 0; i < Q; ++i)
+            for (int w = 0; w < W; ++w) f[i][w] = g[i * W + w];
+        }
         collideChunk<L, Real, W, M, LES, Forced>(f, Forced ? fx + base : nullptr, Forced ? fy + base : nullptr,
                                                  Forced ? fz + base : nullptr, k, nullptr, nullptr, nullptr,
                                                  nullptr, ls ? ls + base : nullptr);
@@ -185,6 +203,11 @@ __attribute__((flatten)) void updatePlane(Block<Real>& b, const BlockShape& s, c
         continue;
       }
       // Cell by cell in a chunk that holds non-fluid cells, or the remainder of the row.
+      if (hookedChunk) {
+        const std::size_t chunk = rowChunk + std::size_t(x / W);
+        onChunkInMemory<Q>(b, s, ChunkLayout(s, W), chunk,
+                           [&](Real* f, int width) { (*chunkPass)(localBlock, chunk, f, width); });
+      }
       const std::ptrdiff_t cell = row + x;
       if (CellType(b.type[cell]) != CellType::Fluid) continue;
       Real f[Q][1];

@@ -10,15 +10,16 @@
 // (the local velocity when the opposite face is not an inlet).
 //
 // Applied in every other even step (populations in their natural slots,
-// time a multiple of 4) with the rate times 4, to each plane just before the
-// kernel sweeps it (Fluid::step's plane hook): the layer's lines are then
-// fetched once for both. (As a separate pass after the step it took 3.8 %
-// of the wind tunnel's time, mostly waiting for those lines.) Usage per step:
-// sponge.prepare(fluid); fluid.step(hook calling sponge.applyPlane).
+// time a multiple of 4) with the rate times 4, to the chunk of cells the
+// kernel has just loaded, before it collides them
+// (Fluid::StepHooks::beforeNaturalChunk): the layer costs its arithmetic
+// only. (As a separate pass after the step it took 3.8 % of the wind
+// tunnel's time, mostly waiting for its lines.) Usage per step:
+// sponge.prepare(fluid); fluid.step(chunk hook calling sponge.applyChunk).
 #include "lbm/fluid.hpp"
 #include "lbm/for_each_fluid_cell.hpp"
 #include "lbm/lattice.hpp"
-#include "lbm/plane_ranges.hpp"
+#include "lbm/chunk_ranges.hpp"
 
 #include <algorithm>
 #include <array>
@@ -45,14 +46,18 @@ class SpongeLayer {
   // time-dependent target is evaluated once per transverse position, not
   // once per layer cell (a gusty inlet's profile costs ~100 ns a call).
   using InletValue = std::function<bool(const std::array<long, 3>&, long, std::array<double, 3>&)>;
-  SpongeLayer(const Fluid<L, Real>& fluid, const std::vector<SpongeFace>& faces, double targetRho,
+  // Marks the layer's chunks in the fluid (Fluid::hookChunk).
+  SpongeLayer(Fluid<L, Real>& fluid, const std::vector<SpongeFace>& faces, double targetRho,
               InletValue inletValue, bool timeDependent, int uniformAxis = -1);
 
   bool empty() const { return cells_.empty(); }
   std::size_t size() const { return cells_.size(); }
   // Before each step: a time-dependent target for this step, evaluated once.
   void prepare(const Fluid<L, Real>& fluid);
-  // The runs of plane z of local block lb; from the plane hook of an even step.
+  // The layer's cells of one chunk of local block lb, f as the kernel holds
+  // it (Fluid::ChunkHook); from the chunk hook of an even step.
+  void applyChunk(const Fluid<L, Real>& fluid, int lb, std::size_t chunk, Real* f) const;
+  // The same on the cells of plane z in memory, between steps (natural slots).
   void applyPlane(Fluid<L, Real>& fluid, int lb, int z) const;
 
  private:
@@ -64,15 +69,7 @@ class SpongeLayer {
     std::array<long, 3> global;
     std::array<float, 3> u;
     std::int32_t target;  // its transverse position in targets_
-  };
-  // Consecutive cells of one row (at most kRun), relaxed together so the
-  // per-cell arithmetic runs across SIMD lanes.
-  static constexpr int kRun = 8;
-  struct Run {
-    std::int32_t block;
-    std::int64_t index;  // first cell
-    std::size_t first;   // in cells_
-    int count;
+    std::int32_t lane;    // in its chunk
   };
   void refreshTargets(long t);
   std::vector<Cell> cells_;
@@ -82,8 +79,8 @@ class SpongeLayer {
     std::array<float, 3> u;
   };
   std::vector<Target> targets_;
-  std::vector<Run> runs_;
-  PlaneRanges planes_;  // of runs_
+  ChunkLayout layout_;
+  ChunkRanges chunks_;  // of cells_
   long refreshed_ = 0;  // time of the targets
   double rho_;
   InletValue inlet_;
@@ -91,9 +88,9 @@ class SpongeLayer {
 };
 
 template <class L, class Real>
-SpongeLayer<L, Real>::SpongeLayer(const Fluid<L, Real>& fluid, const std::vector<SpongeFace>& faces, double targetRho,
+SpongeLayer<L, Real>::SpongeLayer(Fluid<L, Real>& fluid, const std::vector<SpongeFace>& faces, double targetRho,
                                   InletValue inletValue, bool timeDependent, int uniformAxis)
-    : rho_(targetRho), inlet_(std::move(inletValue)), timeDependent_(timeDependent) {
+    : layout_(fluid.chunkLayout()), rho_(targetRho), inlet_(std::move(inletValue)), timeDependent_(timeDependent) {
   if (faces.empty()) return;
   const auto& s = fluid.shape();
   const auto global = fluid.domain().cells();
@@ -107,7 +104,7 @@ SpongeLayer<L, Real>::SpongeLayer(const Fluid<L, Real>& fluid, const std::vector
             const double d = f.face % 2 ? double(global[a] - g[a]) - 0.5 : double(g[a]) + 0.5;
             if (d < f.thickness) sigma = std::max(sigma, f.strength * std::pow(1 - d / f.thickness, 2));
           }
-          if (sigma > 0) cells_.push_back({int(lb), idx, float(sigma), false, g, {0, 0, 0}, 0});
+          if (sigma > 0) cells_.push_back({int(lb), idx, float(sigma), false, g, {0, 0, 0}, 0, layout_.laneOf(idx)});
         });
   }
   // One target per transverse position (per cell without a uniform axis).
@@ -119,19 +116,9 @@ SpongeLayer<L, Real>::SpongeLayer(const Fluid<L, Real>& fluid, const std::vector
     if (added) targets_.push_back({c.global, false, {0, 0, 0}});
     c.target = it->second;
   }
-  for (std::size_t k = 0; k < cells_.size(); ++k) {
-    const Cell& c = cells_[k];
-    if (!runs_.empty()) {
-      Run& r = runs_.back();
-      if (r.block == c.block && r.index + r.count == c.index && r.count < kRun) {
-        ++r.count;
-        continue;
-      }
-    }
-    runs_.push_back({c.block, c.index, k, 1});
-  }
-  planes_ = PlaneRanges(s, fluid.blocks().size(), runs_.size(), [&](std::size_t k) { return runs_[k].block; },
-                        [&](std::size_t k) { return runs_[k].index; });
+  chunks_ = ChunkRanges(layout_, fluid.blocks().size(), cells_.size(), [&](std::size_t k) { return cells_[k].block; },
+                        [&](std::size_t k) { return cells_[k].index; });
+  for (const Cell& c : cells_) fluid.hookChunk(c.block, layout_.chunkOf(c.index));
   refreshTargets(0);
 }
 
@@ -156,58 +143,63 @@ void SpongeLayer<L, Real>::prepare(const Fluid<L, Real>& fluid) {
 }
 
 template <class L, class Real>
-void SpongeLayer<L, Real>::applyPlane(Fluid<L, Real>& fluid, int lb, int z) const {
-  const std::size_t first = planes_.begin(lb, z), last = planes_.end(lb, z);
+void SpongeLayer<L, Real>::applyChunk(const Fluid<L, Real>& fluid, int lb, std::size_t chunk, Real* f) const {
+  const std::size_t first = chunks_.begin(lb, chunk), last = chunks_.end(lb, chunk);
   if (first == last || fluid.time() % 4 != 0) return;
-  const std::size_t n = fluid.shape().cells;
-  Real* pops = fluid.blocks()[std::size_t(lb)].f.data();
-  // Per cell: the moments, the target, then each population relaxed toward
-  // its equilibrium, lane by lane over a run (the arithmetic of one cell
-  // alone is the same). The lanes always span kRun cells from the run's
-  // first, so the loops have a fixed trip count and vectorize (with a
-  // run-dependent count they compiled to scalar code, 3.8 % of the wind
-  // tunnel's time); lanes past the run load whatever is there (inside the
-  // block's arrays: the ghost layer and the next row follow) and store it
-  // back unchanged, in this thread, before the kernel sweeps the plane. The
-  // run two ahead is prefetched (its Q lines are on Q pages).
-  constexpr std::size_t ahead = 2;
-  for (std::size_t q = first; q < last; ++q) {
-    if (q + ahead < last) {
-      const Real* g = pops + runs_[q + ahead].index;
-      for (int i = 0; i < L::Q; ++i) __builtin_prefetch(g + std::size_t(i) * n, 1);
-    }
-    const Run& r = runs_[q];
-    Real* f = pops + r.index;
-    const Cell* c = cells_.data() + r.first;
-    const int m = r.count;
-    alignas(64) double v[L::Q][kRun];
-    alignas(64) double drho[kRun] = {}, j[3][kRun] = {}, u[3][kRun], usq[kRun], rate[kRun];
-    for (int i = 0; i < L::Q; ++i)
-#pragma GCC ivdep
-      for (int l = 0; l < kRun; ++l) v[i][l] = double(f[std::size_t(i) * n + l]);
-    for (int i = 0; i < L::Q; ++i)
-      for (int l = 0; l < kRun; ++l) {
-        drho[l] += v[i][l];
-        for (int a = 0; a < 3; ++a) j[a][l] += L::c[i][a] * v[i][l];
-      }
-    for (int l = 0; l < kRun; ++l) {
-      const bool in = l < m;
-      const double rho = 1 + drho[l];
-      for (int a = 0; a < 3; ++a) u[a][l] = in && c[l].hasTarget ? double(c[l].u[a]) : in ? j[a][l] / rho : 0.0;
-      usq[l] = u[0][l] * u[0][l] + u[1][l] * u[1][l] + u[2][l] * u[2][l];
-      rate[l] = in ? std::min(1.0, 4.0 * double(c[l].sigma)) : 0.0;  // every fourth step
-    }
-    for (int i = 0; i < L::Q; ++i)
-      for (int l = 0; l < kRun; ++l) {
-        const double cu = L::c[i][0] * u[0][l] + L::c[i][1] * u[1][l] + L::c[i][2] * u[2][l];
-        const double feq = L::w[i] * (rho_ - 1 + rho_ * (3 * cu + 4.5 * cu * cu - 1.5 * usq[l]));
-        const double relaxed = v[i][l] - rate[l] * (v[i][l] - feq);
-        v[i][l] = l < m ? relaxed : v[i][l];
-      }
-    for (int i = 0; i < L::Q; ++i)
-#pragma GCC ivdep
-      for (int l = 0; l < kRun; ++l) f[std::size_t(i) * n + l] = Real(v[i][l]);
+  // Per lane: the moments, the target, then each population relaxed toward
+  // its equilibrium. All lanes are computed (fixed trip counts vectorize;
+  // with a cell-dependent count they compiled to scalar code, 3.8 % of the
+  // wind tunnel's time) and the lanes that are not layer cells (rate 0)
+  // keep their values.
+  constexpr int W = simdLanes<Real>();
+  alignas(64) double drho[W] = {}, j[3][W] = {}, u[3][W], usq[W], rate[W] = {}, target[3][W] = {}, has[W] = {};
+  for (std::size_t k = first; k < last; ++k) {
+    const Cell& c = cells_[k];
+    const int l = c.lane;
+    rate[l] = std::min(1.0, 4.0 * double(c.sigma));  // every fourth step
+    has[l] = c.hasTarget ? 1.0 : 0.0;
+    for (int a = 0; a < 3; ++a) target[a][l] = double(c.u[a]);
   }
+  // Directions unrolled at compile time (lattice constants, no zero terms).
+  staticFor<L::Q>([&]<int i>() {
+    constexpr double cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2];
+#pragma GCC ivdep
+    for (int l = 0; l < W; ++l) {
+      const double v = double(f[i * W + l]);
+      drho[l] += v;
+      if constexpr (cx != 0) j[0][l] += cx * v;
+      if constexpr (cy != 0) j[1][l] += cy * v;
+      if constexpr (cz != 0) j[2][l] += cz * v;
+    }
+  });
+  for (int l = 0; l < W; ++l) {
+    const double rho = 1 + drho[l];
+    for (int a = 0; a < 3; ++a) u[a][l] = has[l] != 0 ? target[a][l] : j[a][l] / rho;
+    usq[l] = u[0][l] * u[0][l] + u[1][l] * u[1][l] + u[2][l] * u[2][l];
+  }
+  const double rho0 = rho_;
+  staticFor<L::Q>([&]<int i>() {
+    constexpr double cx = L::c[i][0], cy = L::c[i][1], cz = L::c[i][2], w = L::w[i];
+#pragma GCC ivdep
+    for (int l = 0; l < W; ++l) {
+      double cu = 0;
+      if constexpr (cx != 0) cu += cx * u[0][l];
+      if constexpr (cy != 0) cu += cy * u[1][l];
+      if constexpr (cz != 0) cu += cz * u[2][l];
+      const double feq = w * (rho0 - 1 + rho0 * (3 * cu + 4.5 * cu * cu - 1.5 * usq[l]));
+      const double v = double(f[i * W + l]);
+      const double relaxed = v - rate[l] * (v - feq);
+      f[i * W + l] = rate[l] > 0 ? Real(relaxed) : f[i * W + l];
+    }
+  });
+}
+
+template <class L, class Real>
+void SpongeLayer<L, Real>::applyPlane(Fluid<L, Real>& fluid, int lb, int z) const {
+  auto& b = fluid.blocks()[std::size_t(lb)];
+  for (std::size_t c = layout_.firstOfPlane(z); c < layout_.firstOfPlane(z + 1); ++c)
+    if (chunks_.begin(lb, c) != chunks_.end(lb, c))
+      onChunkInMemory<L::Q>(b, fluid.shape(), layout_, c, [&](Real* f, int) { applyChunk(fluid, lb, c, f); });
 }
 
 }  // namespace velarium::lbm

@@ -54,11 +54,11 @@ template <class L, class Real>
 void CaseFluid<L, Real>::step(const typename Fluid<L, Real>::StepHooks& extra) {
   sponge_.prepare(fluid_);
   typename Fluid<L, Real>::StepHooks hooks = extra;
-  hooks.beforeNaturalPlane = [this, &extra](int lb, int z) {
-    inlet_.applyPlane(fluid_, lb, z);
-    for (const auto& g : grounds_) g.applyPlane(fluid_, lb, z);
-    sponge_.applyPlane(fluid_, lb, z);
-    if (extra.beforeNaturalPlane) extra.beforeNaturalPlane(lb, z);
+  hooks.beforeNaturalChunk = [this, &extra](int lb, std::size_t chunk, Real* f, int cells) {
+    inlet_.applyChunk(fluid_, lb, chunk, f);
+    for (const auto& g : grounds_) g.applyChunk(lb, chunk, f);
+    sponge_.applyChunk(fluid_, lb, chunk, f);
+    if (extra.beforeNaturalChunk) extra.beforeNaturalChunk(lb, chunk, f, cells);
   };
   fluid_.step(hooks);
   links_.apply(fluid_);
@@ -195,7 +195,7 @@ DomainSpec CaseFluid<L, Real>::spec(const FluidCase& c) {
 // Velocity faces with synthetic turbulence impose it on their first fluid
 // layer (the link-wise inlet alone filters it, see inflow/inlet_layer.hpp).
 template <class L, class Real>
-InletLayer<L, Real> CaseFluid<L, Real>::makeInletLayer(const FluidCase& c, const Fluid<L, Real>& fluid) {
+InletLayer<L, Real> CaseFluid<L, Real>::makeInletLayer(const FluidCase& c, Fluid<L, Real>& fluid) {
   std::vector<int> faces;
   for (int f = 0; f < 6; ++f)
     if (c.faces[f].type == FaceType::Velocity && c.faces[f].turbulence.enabled()) faces.push_back(f);
@@ -205,7 +205,7 @@ InletLayer<L, Real> CaseFluid<L, Real>::makeInletLayer(const FluidCase& c, const
 // Wall faces with the log-law wall function (ground/log_law_wall.hpp).
 template <class L, class Real>
 std::vector<LogLawWall<L, Real>> CaseFluid<L, Real>::makeWallFunctions(const FluidCase& c, const Units& units,
-                                                                        const Fluid<L, Real>& fluid) {
+                                                                        Fluid<L, Real>& fluid) {
   std::vector<LogLawWall<L, Real>> out;
   for (int f = 0; f < 6; ++f)
     if (c.faces[f].type == FaceType::Wall && c.faces[f].wallFunction)
@@ -214,7 +214,7 @@ std::vector<LogLawWall<L, Real>> CaseFluid<L, Real>::makeWallFunctions(const Flu
 }
 
 template <class L, class Real>
-SpongeLayer<L, Real> CaseFluid<L, Real>::makeSponge(const FluidCase& c, const Units& units, const Fluid<L, Real>& fluid) {
+SpongeLayer<L, Real> CaseFluid<L, Real>::makeSponge(const FluidCase& c, const Units& units, Fluid<L, Real>& fluid) {
   std::vector<SpongeFace> faces;
   double rho = 1;
   int inletFace = -1;

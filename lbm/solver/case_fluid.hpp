@@ -24,10 +24,10 @@ class CaseFluid final : public FluidSolver {
   CaseFluid(const FluidCase& c, MPI_Comm comm);
 
   // Kernel and ghost exchange with the inlet layer, wall functions and
-  // sponge run plane by plane inside it (even steps), then the obstacle links.
+  // sponge run chunk by chunk inside it (even steps), then the obstacle links.
   void step() override { step({}); }
   // The same with a caller's hooks (the immersed boundary's moments and
-  // deferred write-back): its beforeNaturalPlane runs after the case's own.
+  // deferred write-back): its beforeNaturalChunk runs after the case's own.
   void step(const typename Fluid<L, Real>::StepHooks& extra);
   // Force fields back to the case's body force alone (zero without one):
   // what a step starts from before the immersed boundary adds its forcing.
@@ -52,10 +52,10 @@ class CaseFluid final : public FluidSolver {
 
  private:
   static DomainSpec spec(const FluidCase& c);
-  static SpongeLayer<L, Real> makeSponge(const FluidCase& c, const Units& units, const Fluid<L, Real>& fluid);
-  static InletLayer<L, Real> makeInletLayer(const FluidCase& c, const Fluid<L, Real>& fluid);
+  static SpongeLayer<L, Real> makeSponge(const FluidCase& c, const Units& units, Fluid<L, Real>& fluid);
+  static InletLayer<L, Real> makeInletLayer(const FluidCase& c, Fluid<L, Real>& fluid);
   static std::vector<LogLawWall<L, Real>> makeWallFunctions(const FluidCase& c, const Units& units,
-                                                            const Fluid<L, Real>& fluid);
+                                                            Fluid<L, Real>& fluid);
 
   FluidCase case_;
   Units units_;

@@ -221,7 +221,9 @@ CylinderResult cylinderInChannel(const CylinderChannel& cc, int H, double uMax, 
     for (long s = 0; s < window; s += 2) {
       for (int k = 0; k < 2; ++k) {
         sponge.prepare(fluid);
-        fluid.step([&](int lb, int z) { sponge.applyPlane(fluid, lb, z); });
+        fluid.step([&](int lb, std::size_t chunk, double* f, int) {
+          sponge.applyChunk(fluid, lb, chunk, f);
+        });
         links.apply(fluid);
       }
       double cD, cL;

@@ -83,9 +83,9 @@ std::vector<io::CheckResult> turbulentInflow(const io::ValidationOptions& option
   const InletLayer<D3Q19, double> inlet(fluid, {0});
   auto stepBoth = [&] {
     sponge.prepare(fluid);
-    fluid.step([&](int lb, int z) {
-      inlet.applyPlane(fluid, lb, z);
-      sponge.applyPlane(fluid, lb, z);
+    fluid.step([&](int lb, std::size_t chunk, double* f, int) {
+      inlet.applyChunk(fluid, lb, chunk, f);
+      sponge.applyChunk(fluid, lb, chunk, f);
     });
   };
   for (long s = 0; s < warmup; ++s) stepBoth();

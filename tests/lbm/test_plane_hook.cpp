@@ -1,8 +1,10 @@
 // The passes that adjust a few cells between steps (inlet layer, wall
-// function, sponge) run inside the even step, plane by plane, just before
-// the kernel sweeps each plane (Fluid::step's plane hook). That must give
-// bitwise the populations of running them as whole passes before the step,
-// on any number of threads: in an even step the kernel reads and writes each
+// function, sponge) run inside the even step, on each chunk the kernel has
+// loaded, just before it collides it (Fluid::StepHooks::beforeNaturalChunk).
+// That must give bitwise the populations of running them as whole passes
+// before the step, on any number of threads, on the vector path (double,
+// chunks of 8 in blocks of 8) and on the scalar path (float: chunks of 16
+// cut to the row's 8): in an even step the kernel reads and writes each
 // cell's own slots only.
 #include "lbm/ground/log_law_wall.hpp"
 #include "lbm/inflow/inlet_layer.hpp"
@@ -47,6 +49,7 @@ FluidCase tunnel() {
 
 // The tunnel's fluid on 3 x 2 x 2 blocks of 8^3, started from a smooth
 // non-uniform state (sheared along y unless `uniformX`).
+template <class Real = double>
 struct TunnelFluid {
   explicit TunnelFluid(bool uniformX = false) {
     fluid.initialize([uniformX](const std::array<long, 3>& g, double& rho, std::array<double, 3>& u) {
@@ -57,18 +60,19 @@ struct TunnelFluid {
   FluidCase c = tunnel();
   ObstacleSet obstacles{c.obstacles, c.min, c.units().dx()};
   Domain domain{{{3, 2, 2}, 8, {false, false, false}}, MPI_COMM_SELF};
-  Fluid<D3Q19, double> fluid{domain, {}, caseGeometry(c, obstacles)};
+  Fluid<D3Q19, Real> fluid{domain, {}, caseGeometry(c, obstacles)};
 };
 
-enum class Passes { None, WholeBeforeStep, PlaneHook };
+enum class Passes { None, WholeBeforeStep, ChunkHook };
 
+template <class Real>
 std::vector<double> run(Passes passes, int threads) {
   omp_set_num_threads(threads);
-  TunnelFluid tunnelFluid;
+  TunnelFluid<Real> tunnelFluid;
   auto& fluid = tunnelFluid.fluid;
-  const InletLayer<D3Q19, double> inlet(fluid, {0});
-  const LogLawWall<D3Q19, double> ground(fluid, 4, 0.05);
-  SpongeLayer<D3Q19, double> sponge(fluid, {SpongeFace{1, 6, 0.1}}, 1.0, {}, false);
+  const InletLayer<D3Q19, Real> inlet(fluid, {0});
+  const LogLawWall<D3Q19, Real> ground(fluid, 4, 0.05);
+  SpongeLayer<D3Q19, Real> sponge(fluid, {SpongeFace{1, 6, 0.1}}, 1.0, {}, false);
   EXPECT_FALSE(inlet.empty());
   EXPECT_FALSE(ground.empty());
   EXPECT_FALSE(sponge.empty());
@@ -78,10 +82,15 @@ std::vector<double> run(Passes passes, int threads) {
     ground.applyPlane(fluid, lb, z);
     sponge.applyPlane(fluid, lb, z);
   };
+  const typename Fluid<D3Q19, Real>::ChunkHook onChunk = [&](int lb, std::size_t chunk, Real* f, int) {
+    inlet.applyChunk(fluid, lb, chunk, f);
+    ground.applyChunk(lb, chunk, f);
+    sponge.applyChunk(fluid, lb, chunk, f);
+  };
   for (int t = 0; t < 17; ++t) {
     sponge.prepare(fluid);
-    if (passes == Passes::PlaneHook) {
-      fluid.step(onPlane);
+    if (passes == Passes::ChunkHook) {
+      fluid.step(onChunk);
       continue;
     }
     if (passes == Passes::WholeBeforeStep && fluid.natural())
@@ -96,11 +105,12 @@ std::vector<double> run(Passes passes, int threads) {
 
 }  // namespace
 
-TEST(PlaneHook, PassesInsideTheStepAreBitwiseThePassesBeforeIt) {
-  const auto none = run(Passes::None, 1);
-  const auto whole = run(Passes::WholeBeforeStep, 1);
-  const auto fused = run(Passes::PlaneHook, 1);
-  const auto fusedTwoThreads = run(Passes::PlaneHook, 2);
+template <class Real>
+void expectChunkPassesAreThePassesBeforeTheStep() {
+  const auto none = run<Real>(Passes::None, 1);
+  const auto whole = run<Real>(Passes::WholeBeforeStep, 1);
+  const auto fused = run<Real>(Passes::ChunkHook, 1);
+  const auto fusedTwoThreads = run<Real>(Passes::ChunkHook, 2);
   ASSERT_EQ(whole.size(), fused.size());
   // The passes change the flow (else the comparison below proves nothing).
   double changed = 0;
@@ -110,6 +120,14 @@ TEST(PlaneHook, PassesInsideTheStepAreBitwiseThePassesBeforeIt) {
     ASSERT_EQ(whole[i], fused[i]) << "value " << i;
     ASSERT_EQ(fused[i], fusedTwoThreads[i]) << "value " << i;
   }
+}
+
+TEST(PlaneHook, ChunkPassesInsideTheStepAreBitwiseThePassesBeforeItOnTheVectorPath) {
+  expectChunkPassesAreThePassesBeforeTheStep<double>();
+}
+
+TEST(PlaneHook, ChunkPassesInsideTheStepAreBitwiseThePassesBeforeItOnTheScalarPath) {
+  expectChunkPassesAreThePassesBeforeTheStep<float>();
 }
 
 namespace {
@@ -134,7 +152,7 @@ TEST(PlaneHook, SweptPlanesHoldTheirFinalPopulations) {
   // 5 threads split the 96 (block, plane) items inside blocks (2 would split between blocks).
   for (int threads : {1, 2, 5}) {
     omp_set_num_threads(threads);
-    TunnelFluid tunnelFluid;
+    TunnelFluid<> tunnelFluid;
     auto& fluid = tunnelFluid.fluid;
     SpongeLayer<D3Q19, double> sponge(fluid, {SpongeFace{1, 6, 0.1}}, 1.0, {}, false);
     const auto& s = fluid.shape();
@@ -147,7 +165,9 @@ TEST(PlaneHook, SweptPlanesHoldTheirFinalPopulations) {
       const bool oddNext = fluid.natural();  // an even step leaves them in the neighbours
       sponge.prepare(fluid);
       Fluid<D3Q19, double>::StepHooks hooks;
-      hooks.beforeNaturalPlane = [&](int lb, int z) { sponge.applyPlane(fluid, lb, z); };
+      hooks.beforeNaturalChunk = [&](int lb, std::size_t chunk, double* f, int) {
+        sponge.applyChunk(fluid, lb, chunk, f);
+      };
       hooks.afterSwept = [&](int lb, int z) {
         ASSERT_GE(z, 2);
         ASSERT_LE(z, n - 1);
@@ -197,7 +217,7 @@ TEST(PlaneHook, SweptPlanesHoldTheirFinalPopulations) {
 TEST(PlaneHook, ForcesWrittenBeforeEachPlaneAreForcesBeforeTheStep) {
   auto run = [](bool perPlane, int threads) {
     omp_set_num_threads(threads);
-    TunnelFluid tunnelFluid(true);
+    TunnelFluid<> tunnelFluid(true);
     auto& fluid = tunnelFluid.fluid;
     const auto& s = fluid.shape();
     const int n = s.n;

@@ -34,7 +34,9 @@ SpongeRun run(int uniformAxis) {
   SpongeLayer<D3Q19, double> sponge(fluid, {SpongeFace{1, 6, 0.1}}, 1.0, inlet, true, uniformAxis);
   for (int t = 0; t < 12; ++t) {
     sponge.prepare(fluid);
-    fluid.step([&](int lb, int z) { sponge.applyPlane(fluid, lb, z); });
+    fluid.step([&](int lb, std::size_t chunk, double* f, int) {
+      sponge.applyChunk(fluid, lb, chunk, f);
+    });
   }
   for (const auto& b : fluid.blocks()) r.f.insert(r.f.end(), b.f.data(), b.f.data() + b.f.size());
   return r;
