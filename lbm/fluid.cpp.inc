@@ -155,43 +155,48 @@ void Fluid<L, Real>::refreshBoundaries() {
     return domain_.wrap(
         {long(b.coord[0]) * n + x - 1, long(b.coord[1]) * n + y - 1, long(b.coord[2]) * n + z - 1});
   };
+  // All boundary cells at the first call; then, with steady pressure, the
+  // others only (a list and sampler of their own).
+  const int all = !refreshedOnce_ || !geometry_.steadyPressure ? 1 : 0;
+  if (listed_ != all) {
+    refreshed_.clear();
+    for (std::size_t lb = 0; lb < blocks_.size(); ++lb)
+      for (auto idx : blocks_[lb].boundaryCells)
+        if (all || CellType(blocks_[lb].type[idx]) != CellType::Pressure) refreshed_.emplace_back(std::uint32_t(lb), idx);
+    sampler_ = {};
+    listed_ = all;
+  }
   if (geometry_.prepareBoundary) {
     if (!sampler_) {
       std::vector<std::array<long, 3>> list;
-      for (const auto& b : blocks_)
-        for (auto idx : b.boundaryCells) list.push_back(globalOf(b, idx));
+      list.reserve(refreshed_.size());
+      for (const auto& [lb, idx] : refreshed_) list.push_back(globalOf(blocks_[lb], idx));
       sampler_ = geometry_.prepareBoundary(list);
       sampled_.assign(4 * list.size(), 0.0);
     }
-    const std::size_t count = sampled_.size() / 4;
+    const std::size_t count = refreshed_.size();
     sampler_(time_, sampled_.data(), sampled_.data() + 3 * count);
-    std::size_t k = 0;
-    for (auto& b : blocks_) {
-      if (b.boundaryCells.empty()) continue;
-      BoundaryView<Real> bv(b, shape_.cells);
-      for (auto idx : b.boundaryCells) {
-        bv.ux[idx] = Real(sampled_[k]);
-        bv.uy[idx] = Real(sampled_[count + k]);
-        bv.uz[idx] = Real(sampled_[2 * count + k]);
-        bv.rho[idx] = Real(sampled_[3 * count + k]);
-        ++k;
-      }
+    for (std::size_t k = 0; k < count; ++k) {
+      const auto [lb, idx] = refreshed_[k];
+      BoundaryView<Real> bv(blocks_[lb], shape_.cells);
+      bv.ux[idx] = Real(sampled_[k]);
+      bv.uy[idx] = Real(sampled_[count + k]);
+      bv.uz[idx] = Real(sampled_[2 * count + k]);
+      bv.rho[idx] = Real(sampled_[3 * count + k]);
     }
-    return;
-  }
-  for (auto& b : blocks_) {
-    if (b.boundary.empty()) continue;
-    BoundaryView<Real> bv(b, shape_.cells);
-    for (auto idx : b.boundaryCells) {
+  } else {
+    for (const auto& [lb, idx] : refreshed_) {
       std::array<double, 3> u{0, 0, 0};
       double rho = 1;
-      geometry_.boundaryValue(globalOf(b, idx), time_, u, rho);
+      geometry_.boundaryValue(globalOf(blocks_[lb], idx), time_, u, rho);
+      BoundaryView<Real> bv(blocks_[lb], shape_.cells);
       bv.ux[idx] = Real(u[0]);
       bv.uy[idx] = Real(u[1]);
       bv.uz[idx] = Real(u[2]);
       bv.rho[idx] = Real(rho);
     }
   }
+  refreshedOnce_ = true;
 }
 
 template <class L, class Real>

@@ -9,8 +9,10 @@
 #include "lbm/kernel/collision_model.hpp"
 
 #include <array>
+#include <cstdint>
 #include <functional>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace velarium::lbm {
@@ -32,6 +34,10 @@ struct Geometry {
   // fluid refreshes, with what does not change in time (profiles,
   // pressures) evaluated once here rather than in every step.
   std::function<BoundarySampler(const std::vector<std::array<long, 3>>&)> prepareBoundary;
+  // The density of Pressure cells does not change in time (the rules read
+  // only that of them): refreshed at set-up only, so a step refreshes just
+  // the Velocity cells (half the cells of a wind tunnel's two faces).
+  bool steadyPressure = false;
 };
 
 struct Macroscopic {
@@ -149,8 +155,14 @@ class Fluid {
   std::vector<Block<Real>> blocks_;
   std::vector<int> localIndex_;  // global id -> local index or -1
   std::unique_ptr<GhostExchange<L, Real>> exchange_;
-  BoundarySampler sampler_;       // from geometry_.prepareBoundary, over all blocks' boundaryCells in order
-  std::vector<double> sampled_;  // its output
+  // The boundary cells refreshed in a step (all blocks' boundaryCells in
+  // order, without the Pressure cells once set if geometry_.steadyPressure),
+  // as (local block, cell index); the sampler over them and its output.
+  std::vector<std::pair<std::uint32_t, std::int64_t>> refreshed_;
+  int listed_ = -1;  // refreshed_ holds: -1 nothing yet, 1 all boundary cells, 0 all but Pressure cells
+  bool refreshedOnce_ = false;
+  BoundarySampler sampler_;
+  std::vector<double> sampled_;
   long time_ = 0;
 };
 

@@ -44,6 +44,7 @@ Geometry caseGeometry(const FluidCase& c) {
   const Units units = c.units();
   const double dx = units.dx();
   for (const auto& f : faces) g.timeDependent |= f.type == FaceType::Velocity && !f.timeFactor.constant();
+  g.steadyPressure = true;  // a pressure face's value is a constant (FaceBoundary::pressure)
   // Synthetic turbulence per velocity face, over the face's two transverse axes.
   std::array<std::shared_ptr<const SyntheticTurbulence>, 6> turbulence;
   for (int i = 0; i < 6; ++i) {
