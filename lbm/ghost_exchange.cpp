@@ -49,10 +49,6 @@ Box ghostBox(int n, const std::array<int, 3>& o, int j) {
   return b;
 }
 
-int directionIndex(const std::vector<std::array<int, 3>>& dirs, const std::array<int, 3>& o) {
-  return int(std::find(dirs.begin(), dirs.end(), o) - dirs.begin());
-}
-
 }  // namespace
 
 template <class L, class Real>
