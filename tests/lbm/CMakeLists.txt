@@ -2,6 +2,7 @@
 set(_libs velarium_lbm velarium_test_main)
 velarium_test(lbm_sponge_layer SOURCES test_sponge_layer.cpp LIBS ${_libs})
 velarium_test(lbm_plane_hook SOURCES test_plane_hook.cpp LIBS ${_libs} TIMEOUT 120)
+velarium_test(lbm_chunk_ranges SOURCES test_chunk_ranges.cpp LIBS ${_libs})
 velarium_test(lbm_block_size_independence SOURCES test_block_size_independence.cpp LIBS ${_libs} TIMEOUT 120)
 velarium_test(lbm_poiseuille SOURCES test_poiseuille.cpp LIBS ${_libs} TIMEOUT 300)
 velarium_test(lbm_taylor_green SOURCES test_taylor_green.cpp LIBS ${_libs} TIMEOUT 300)
