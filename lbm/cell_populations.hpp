@@ -1,8 +1,9 @@
 #pragma once
 // One cell's populations, read and changed in place by the boundary passes
-// that run after a step (sponge, inlet layer, wall function): f points at the
-// cell's first population, n is the block's cell count (the stride between
-// directions), and the populations sit in their natural slots.
+// (inlet layer, wall function): f points at the cell's first population, n
+// is the stride between directions (the block's cell count in memory, the
+// lane count in a chunk the kernel holds), and the populations sit in their
+// natural slots.
 #include <cstddef>
 
 namespace velarium::lbm {

@@ -109,4 +109,14 @@ void onChunkInMemory(Block<Real>& b, const BlockShape& s, const ChunkLayout& lay
     for (int w = 0; w < width; ++w) b.pop(i, s.cells)[first + w] = f[i][w];
 }
 
+// pass(chunk, f) on a copy of each chunk of plane z of local block lb that
+// holds entries of `ranges` (onChunkInMemory): a layer's plane between steps.
+template <int Q, class Real, class Pass>
+void onPlaneChunksInMemory(Block<Real>& b, const BlockShape& s, const ChunkLayout& layout, const ChunkRanges& ranges,
+                           int lb, int z, Pass&& pass) {
+  for (std::size_t c = layout.firstOfPlane(z); c < layout.firstOfPlane(z + 1); ++c)
+    if (ranges.begin(lb, c) != ranges.end(lb, c))
+      onChunkInMemory<Q>(b, s, layout, c, [&](Real* f, int) { pass(c, f); });
+}
+
 }  // namespace velarium::lbm

@@ -54,10 +54,10 @@ class Fluid {
   // the kernel sweeps that plane, by the thread that sweeps it. It may change
   // the populations of that plane's cells and nothing else (in such a step
   // the kernel reads and writes each cell's own slots only, so this is the
-  // same as changing them before the step). Passes that adjust a few cells
-  // between steps (inlet layer, wall function, sponge) run here because
-  // their cache lines are about to be read anyway: as separate passes they
-  // fetched 19 lines of each cell a second time (3-4 % of a step each).
+  // same as changing them before the step). A pass over a plane's cells
+  // runs here while their lines are about to be read anyway (as separate
+  // passes after the step, the wind tunnel's layers fetched 19 lines of
+  // each cell a second time, 3-4 % of a step each; they now use ChunkHook).
   using PlaneHook = std::function<void(int localBlock, int z)>;
 
   // Called in steps that read the natural slots (even time) for each SIMD

@@ -106,10 +106,8 @@ void LogLawWall<L, Real>::applyChunk(int lb, std::size_t chunk, Real* f) const {
 
 template <class L, class Real>
 void LogLawWall<L, Real>::applyPlane(Fluid<L, Real>& fluid, int lb, int z) const {
-  auto& b = fluid.blocks()[std::size_t(lb)];
-  for (std::size_t c = layout_.firstOfPlane(z); c < layout_.firstOfPlane(z + 1); ++c)
-    if (chunks_.begin(lb, c) != chunks_.end(lb, c))
-      onChunkInMemory<L::Q>(b, fluid.shape(), layout_, c, [&](Real* f, int) { applyChunk(lb, c, f); });
+  onPlaneChunksInMemory<L::Q>(fluid.blocks()[std::size_t(lb)], fluid.shape(), layout_, chunks_, lb, z,
+                              [&](std::size_t c, Real* f) { applyChunk(lb, c, f); });
 }
 
 }  // namespace velarium::lbm

@@ -118,10 +118,8 @@ void InletLayer<L, Real>::applyChunk(const Fluid<L, Real>& fluid, int lb, std::s
 
 template <class L, class Real>
 void InletLayer<L, Real>::applyPlane(Fluid<L, Real>& fluid, int lb, int z) const {
-  auto& b = fluid.blocks()[std::size_t(lb)];
-  for (std::size_t c = layout_.firstOfPlane(z); c < layout_.firstOfPlane(z + 1); ++c)
-    if (chunks_.begin(lb, c) != chunks_.end(lb, c))
-      onChunkInMemory<L::Q>(b, fluid.shape(), layout_, c, [&](Real* f, int) { applyChunk(fluid, lb, c, f); });
+  onPlaneChunksInMemory<L::Q>(fluid.blocks()[std::size_t(lb)], fluid.shape(), layout_, chunks_, lb, z,
+                              [&](std::size_t c, Real* f) { applyChunk(fluid, lb, c, f); });
 }
 
 }  // namespace velarium::lbm
