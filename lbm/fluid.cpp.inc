@@ -157,7 +157,7 @@ void Fluid<L, Real>::refreshBoundaries() {
   };
   // All boundary cells at the first call; then, with steady pressure, the
   // others only (a list and sampler of their own).
-  const int all = !refreshedOnce_ || !geometry_.steadyPressure ? 1 : 0;
+  const int all = listed_ < 0 || !geometry_.steadyPressure ? 1 : 0;
   if (listed_ != all) {
     refreshed_.clear();
     for (std::size_t lb = 0; lb < blocks_.size(); ++lb)
@@ -196,7 +196,6 @@ void Fluid<L, Real>::refreshBoundaries() {
       bv.rho[idx] = Real(rho);
     }
   }
-  refreshedOnce_ = true;
 }
 
 template <class L, class Real>

@@ -160,7 +160,6 @@ class Fluid {
   // as (local block, cell index); the sampler over them and its output.
   std::vector<std::pair<std::uint32_t, std::int64_t>> refreshed_;
   int listed_ = -1;  // refreshed_ holds: -1 nothing yet, 1 all boundary cells, 0 all but Pressure cells
-  bool refreshedOnce_ = false;
   BoundarySampler sampler_;
   std::vector<double> sampled_;
   long time_ = 0;

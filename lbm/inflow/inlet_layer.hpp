@@ -19,11 +19,11 @@
 // traffic of its own. (As a pass after the step it cost 3.6 % of the wind
 // tunnel's time for its one cell per x row, 19 lines each; as a pass over
 // each plane just before the kernel, it and the sponge took 5.7 %, now 2.7 %,
-// lbm/README.md.) The
-// target is the value the fluid stored for the velocity cell across the face
-// in this step (profile, gust and turbulence already evaluated by
-// refreshBoundaries at its start), so the pass costs one read of it per
-// cell. Between steps the layer therefore shows the state before its shift.
+// lbm/README.md.) The target is the value the fluid stored for the velocity
+// cell across the face in this step (profile, gust and turbulence already
+// evaluated by refreshBoundaries at its start), so the pass costs one read
+// of it per cell. Between steps the layer therefore shows the state before
+// its shift.
 // (The frozen field reaches the cell centre half a cell later; delaying the
 // target by that, through the boundary-value function, cost 6-8 % of the
 // wind tunnel's time and gave no better statistics: sigma_u oscillates by
