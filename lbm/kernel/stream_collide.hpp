@@ -24,6 +24,8 @@
 // SIMD chunks of a row whose cells are all fluid take the vectorized bulk
 // path; their links to non-fluid neighbours are handled around it
 // (boundary_links.hpp).
+#include <algorithm>
+
 #include "lbm/block.hpp"
 #include "lbm/chunk_ranges.hpp"
 #include "lbm/kernel/collide.hpp"
@@ -143,6 +145,41 @@ inline void storeCell(Block<Real>& b, const BlockShape& s, std::ptrdiff_t x, con
   });
 }
 
+// A whole SIMD chunk that holds non-fluid cells (cut by an obstacle
+// surface): each fluid cell's populations are gathered through the link
+// rules, the chunk is collided as one vector (the collision, not the
+// gathering, is what cost: with LES ten times a bulk cell), and each fluid
+// cell is scattered back through the rules. Non-fluid lanes collide a rest
+// state and are not stored.
+template <class L, class Real, int W, CollisionModel M, bool LES, bool Forced, bool Odd>
+inline void updateMixedChunk(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k, std::ptrdiff_t base,
+                             const Real* fx, const Real* fy, const Real* fz, const Real* ls,
+                             const BoundaryView<Real>& bv) {
+  constexpr int Q = L::Q;
+  bool fluid[W];
+  bool any = false;
+  for (int w = 0; w < W; ++w) any |= fluid[w] = CellType(b.type[base + w]) == CellType::Fluid;
+  if (!any) return;
+  Real f[Q][W];
+  Real fl[Q];
+  for (int w = 0; w < W; ++w) {
+    if (fluid[w]) loadCell<L, Real, Odd>(b, s, base + w, fl, bv);
+    else std::fill(fl, fl + Q, Real(0));  // f - w_i = 0: at rest, rho = 1
+    for (int i = 0; i < Q; ++i) f[i][w] = fl[i];
+  }
+  Real rho[W], ux[W], uy[W], uz[W];
+  collideChunk<L, Real, W, M, LES, Forced>(f, Forced ? fx + base : nullptr, Forced ? fy + base : nullptr,
+                                           Forced ? fz + base : nullptr, k, rho, ux, uy, uz,
+                                           ls ? ls + base : nullptr);
+  for (int w = 0; w < W; ++w) {
+    if (!fluid[w]) continue;
+    for (int i = 0; i < Q; ++i) fl[i] = f[i][w];
+    const std::ptrdiff_t cell = base + w;
+    storeCell<L, Real, Odd>(b, s, cell, fl, bv, ux[w], uy[w], uz[w]);
+    if (bv.ux) { bv.ux[cell] = ux[w]; bv.uy[cell] = uy[w]; bv.uz[cell] = uz[w]; }
+  }
+}
+
 // Updates all interior rows of plane z of one block. In an even step,
 // `chunkPass` (or null) is called for each chunk marked in b.hookedChunk:
 // on the vector path with the chunk the kernel has loaded, on the scalar path
@@ -202,12 +239,17 @@ __attribute__((flatten)) void updatePlane(Block<Real>& b, const BlockShape& s, c
         x += W - 1;
         continue;
       }
-      // Cell by cell in a chunk that holds non-fluid cells, or the remainder of the row.
       if (hookedChunk) {
         const std::size_t chunk = rowChunk + std::size_t(x / W);
         onChunkInMemory<Q>(b, s, ChunkLayout(s, W), chunk,
                            [&](Real* f, int width) { (*chunkPass)(localBlock, chunk, f, width); });
       }
+      if (x % W == 0 && x / W < chunks) {
+        updateMixedChunk<L, Real, W, M, LES, Forced, Odd>(b, s, k, row + x, fx, fy, fz, ls, bv);
+        x += W - 1;
+        continue;
+      }
+      // Cell by cell in the remainder of the row.
       const std::ptrdiff_t cell = row + x;
       if (CellType(b.type[cell]) != CellType::Fluid) continue;
       Real f[Q][1];
