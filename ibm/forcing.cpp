@@ -383,11 +383,10 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
   };
   for (int p = 0; p < np;) {
     if (computed4(p)) {
-      simd::v4 r[5], area;
-      for (int l = 0; l < 4; ++l) {
-        for (int k = 0; k < 5; ++k) r[k][l] = first_[std::size_t(p + l) * 5 + k];
-        area[l] = markers.area[p + l];
-      }
+      const auto lanes = [&](auto value) { return simd::v4{value(p), value(p + 1), value(p + 2), value(p + 3)}; };
+      simd::v4 r[5];
+      for (int k = 0; k < 5; ++k) r[k] = lanes([&](int q) { return first_[std::size_t(q) * 5 + k]; });
+      const simd::v4 area = lanes([&](int q) { return markers.area[q]; });
       const simd::v4 scale = area / r[0], rho = r[1] / r[0], ux = r[2] / r[0], uy = r[3] / r[0], uz = r[4] / r[0];
       for (int l = 0; l < 4; ++l) {
         W_[p + l] = r[0][l];

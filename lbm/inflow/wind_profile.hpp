@@ -11,7 +11,7 @@ enum class WindProfileKind { Logarithmic, PowerLaw };
 struct WindProfile {
   WindProfileKind kind = WindProfileKind::Logarithmic;
   double roughnessLength = 0.05;  // z0, m (EN terrain category II)
-  double minimumHeight = 2.0;     // z_min, m
+  double minimumHeight = 2.0;     // z_min, m (category II with z0; a case giving only z0 gets 0)
   double referenceHeight = 10.0;  // z_ref, m
   double exponent = 0.16;         // alpha (power law)
 
