@@ -7,9 +7,11 @@
 #include "lbm/outflow/sponge_layer.hpp"
 #include "lbm/solver/case_geometry.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <ctime>
 #include <stdexcept>
+#include <vector>
 
 namespace velarium::lbm {
 
@@ -128,12 +130,15 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
   // four), so a change of machine load during the run affects all alike:
   // the bulk, the tunnel, and the tunnel without its layers.
   double bulkTime = 0, stepTime = 0, linkTime = 0, bareTime = 0;
+  std::vector<double> groupOverheads;  // one per group of four steps: how much the host's drift moves it
   for (long i = 0; i < steps; i += 4) {
     MPI_Barrier(comm);
     const auto a0 = Clock::now();
     for (int k = 0; k < 4; ++k) bulk.step();
     MPI_Barrier(comm);
-    bulkTime += seconds(a0, Clock::now());
+    const double bulkGroup = seconds(a0, Clock::now());
+    bulkTime += bulkGroup;
+    double tunnelGroup = 0;
     for (int k = 0; k < 4; ++k) {
       const auto a = Clock::now();
       tunnelStep(true);
@@ -142,7 +147,11 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
       const auto d = Clock::now();
       stepTime += seconds(a, b);
       linkTime += seconds(b, d);
+      tunnelGroup += seconds(a, d);
     }
+    groupOverheads.push_back(tunnelGroup / double(domain.allocatedCells()) /
+                                 (bulkGroup / double(bulkDomain.allocatedCells())) -
+                             1);
     MPI_Barrier(comm);
     for (int k = 0; k < 4; ++k) {
       const auto a = Clock::now();
@@ -159,6 +168,9 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
   r.bulkSecondsPerCell = bulkTime / double(steps) / double(r.cells);
   r.tunnelSecondsPerCell = tunnelTime / double(steps) / double(r.tunnelCells);
   r.overhead = r.tunnelSecondsPerCell / r.bulkSecondsPerCell - 1;
+  std::sort(groupOverheads.begin(), groupOverheads.end());
+  const auto quantile = [&](double q) { return groupOverheads[std::size_t(q * double(groupOverheads.size() - 1) + 0.5)]; };
+  r.groupOverhead = {quantile(0.25), quantile(0.5), quantile(0.75)};
   r.stepShare = stepTime / tunnelTime;
   r.obstacleShare = linkTime / tunnelTime;
   r.layerShare = (stepTime - bareTime) / tunnelTime;

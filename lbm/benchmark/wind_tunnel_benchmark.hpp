@@ -10,6 +10,7 @@
 
 #include <mpi.h>
 
+#include <array>
 #include <string>
 
 namespace velarium::lbm {
@@ -26,6 +27,11 @@ struct WindTunnelBenchmarkOptions {
 struct WindTunnelBenchmarkResult {
   double bulkSecondsPerCell = 0, tunnelSecondsPerCell = 0;
   double overhead = 0;  // (tunnel - bulk) / bulk
+  // The same ratio for each group of four interleaved steps (bulk, then
+  // tunnel): its quartiles and median. Their spread is the host's drift
+  // within the run (other guests' memory traffic slows the tunnel's
+  // scattered boundary accesses more than the bulk's streams).
+  std::array<double, 3> groupOverhead{};
   // Of the tunnel time: the step (kernel, ghost exchange, and the inlet layer
   // and sponge that run inside it chunk by chunk), the obstacle links after
   // it, and the part of the step spent in the inlet layer and sponge (the
