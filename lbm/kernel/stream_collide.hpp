@@ -147,15 +147,15 @@ inline void storeCell(Block<Real>& b, const BlockShape& s, std::ptrdiff_t x, con
 
 // A whole SIMD chunk that holds non-fluid cells (cut by an obstacle
 // surface): each fluid cell's populations are gathered through the link
-// rules, the chunk is collided as one vector (the collision, not the
-// gathering, is what cost: with LES ten times a bulk cell), and each fluid
-// cell is scattered back through the rules. Non-fluid lanes collide a rest
+// rules, the chunk is collided as one vector (with LES the scalar collision
+// was what such a chunk cost), and each fluid cell is scattered back
+// through the rules. Non-fluid lanes collide a rest
 // state and are not stored. Not inlined: such chunks are rare, and the bulk
 // loop of updatePlane stays as small as before.
 template <class L, class Real, int W, CollisionModel M, bool LES, bool Forced, bool Odd>
-__attribute__((noinline)) void updateMixedChunk(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k, std::ptrdiff_t base,
-                             const Real* fx, const Real* fy, const Real* fz, const Real* ls,
-                             const BoundaryView<Real>& bv) {
+__attribute__((noinline)) void updateMixedChunk(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k,
+                                                std::ptrdiff_t base, const Real* fx, const Real* fy, const Real* fz,
+                                                const Real* ls, const BoundaryView<Real>& bv) {
   constexpr int Q = L::Q;
   bool fluid[W];
   bool any = false;
