@@ -131,6 +131,7 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
   // the bulk, the tunnel, and the tunnel without its layers.
   double bulkTime = 0, stepTime = 0, linkTime = 0, bareTime = 0;
   std::vector<double> groupOverheads;  // one per group of four steps: how much the host's drift moves it
+  const double bulkCells = double(bulkDomain.allocatedCells()), tunnelCells = double(domain.allocatedCells());
   for (long i = 0; i < steps; i += 4) {
     MPI_Barrier(comm);
     const auto a0 = Clock::now();
@@ -149,9 +150,7 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
       linkTime += seconds(b, d);
       tunnelGroup += seconds(a, d);
     }
-    groupOverheads.push_back(tunnelGroup / double(domain.allocatedCells()) /
-                                 (bulkGroup / double(bulkDomain.allocatedCells())) -
-                             1);
+    groupOverheads.push_back((tunnelGroup / tunnelCells) / (bulkGroup / bulkCells) - 1);
     MPI_Barrier(comm);
     for (int k = 0; k < 4; ++k) {
       const auto a = Clock::now();
@@ -169,7 +168,9 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
   r.tunnelSecondsPerCell = tunnelTime / double(steps) / double(r.tunnelCells);
   r.overhead = r.tunnelSecondsPerCell / r.bulkSecondsPerCell - 1;
   std::sort(groupOverheads.begin(), groupOverheads.end());
-  const auto quantile = [&](double q) { return groupOverheads[std::size_t(q * double(groupOverheads.size() - 1) + 0.5)]; };
+  const auto quantile = [&](double q) {
+    return groupOverheads[std::size_t(q * double(groupOverheads.size() - 1) + 0.5)];
+  };
   r.groupOverhead = {quantile(0.25), quantile(0.5), quantile(0.75)};
   r.stepShare = stepTime / tunnelTime;
   r.obstacleShare = linkTime / tunnelTime;
