@@ -145,13 +145,14 @@ inline void storeCell(Block<Real>& b, const BlockShape& s, std::ptrdiff_t x, con
   });
 }
 
-// A whole SIMD chunk that holds non-fluid cells (cut by an obstacle
-// surface): each fluid cell's populations are gathered through the link
-// rules, the chunk is collided as one vector (with LES the scalar collision
-// was what such a chunk cost), and each fluid cell is scattered back
-// through the rules. Non-fluid lanes collide a rest
-// state and are not stored. Not inlined: such chunks are rare, and the bulk
-// loop of updatePlane stays as small as before.
+// W cells that hold non-fluid cells (a SIMD chunk cut by an obstacle
+// surface, or W = 1 for a cell of a row's remainder): each fluid cell's
+// populations are gathered through the link rules, the W lanes are collided
+// as one vector (with LES the scalar collision was what such a chunk cost),
+// and each fluid cell is scattered back through the rules, keeping its
+// velocity for a neighbouring pressure boundary. Non-fluid lanes collide a
+// rest state and are not stored. Not inlined: such cells are rare, and the
+// bulk loop of updatePlane stays as small as before.
 template <class L, class Real, int W, CollisionModel M, bool LES, bool Forced, bool Odd>
 __attribute__((noinline)) void updateMixedChunk(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k,
                                                 std::ptrdiff_t base, const Real* fx, const Real* fy, const Real* fz,
@@ -251,20 +252,7 @@ __attribute__((flatten)) void updatePlane(Block<Real>& b, const BlockShape& s, c
         continue;
       }
       // Cell by cell in the remainder of the row.
-      const std::ptrdiff_t cell = row + x;
-      if (CellType(b.type[cell]) != CellType::Fluid) continue;
-      Real f[Q][1];
-      Real fl[Q];
-      loadCell<L, Real, Odd>(b, s, cell, fl, bv);
-      for (int i = 0; i < Q; ++i) f[i][0] = fl[i];
-      Real rho, ux, uy, uz;
-      collideChunk<L, Real, 1, M, LES, Forced>(f, Forced ? fx + cell : nullptr, Forced ? fy + cell : nullptr,
-                                               Forced ? fz + cell : nullptr, k, &rho, &ux, &uy, &uz,
-                                               ls ? ls + cell : nullptr);
-      for (int i = 0; i < Q; ++i) fl[i] = f[i][0];
-      storeCell<L, Real, Odd>(b, s, cell, fl, bv, ux, uy, uz);
-      // A fluid cell keeps its velocity for a neighbouring pressure boundary.
-      if (bv.ux) { bv.ux[cell] = ux; bv.uy[cell] = uy; bv.uz[cell] = uz; }
+      updateMixedChunk<L, Real, 1, M, LES, Forced, Odd>(b, s, k, row + x, fx, fy, fz, ls, bv);
     }
   }
 }
