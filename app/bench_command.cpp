@@ -58,11 +58,13 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
       MPI_Comm_rank(MPI_COMM_WORLD, &r0);
       if (r0 == 0)
         std::printf(
-            "{\"overhead\": %.4f, \"overhead_quartiles\": [%.4f, %.4f, %.4f], \"bulk_ns_per_cell\": %.3f, "
+            "{\"overhead\": %.4f, \"overhead_quartiles\": [%.4f, %.4f, %.4f], \"bulk_placement\": %.4f, "
+            "\"bulk_ns_per_cell\": %.3f, "
             "\"tunnel_ns_per_cell\": %.3f, \"step_share\": %.4f, \"obstacle_share\": %.4f, \"layer_share\": %.4f, "
             "\"cells\": %ld, \"tunnel_cells\": %ld, \"obstacle_links\": %ld, \"sponge_cells\": %ld, \"steps\": %ld, "
             "\"lattice\": \"%s\", \"precision\": \"%s\", \"block\": %d}\n",
-            t.overhead, t.groupOverhead[0], t.groupOverhead[1], t.groupOverhead[2], 1e9 * t.bulkSecondsPerCell,
+            t.overhead, t.groupOverhead[0], t.groupOverhead[1], t.groupOverhead[2], t.bulkPlacement,
+            1e9 * t.bulkSecondsPerCell,
             1e9 * t.tunnelSecondsPerCell, t.stepShare, t.obstacleShare, t.layerShare, t.cells, t.tunnelCells, t.links,
             t.spongeCells, t.steps, o.lattice.c_str(), o.precision.c_str(), o.blockSize);
       exitCode = 0;

@@ -77,11 +77,12 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
   Domain bulkDomain(bulkSpec, comm);
   Geometry all;
   all.cellType = [](const std::array<long, 3>&) { return CellType::Fluid; };
-  Fluid<L, Real> bulk(bulkDomain, o.collision, all);
-  bulk.initialize([](const std::array<long, 3>&, double& rho, std::array<double, 3>& u) {
+  auto atRest = [](const std::array<long, 3>&, double& rho, std::array<double, 3>& u) {
     rho = 1;
     u = {0.05, 0, 0};
-  });
+  };
+  Fluid<L, Real> bulk(bulkDomain, o.collision, all);
+  bulk.initialize(atRest);
   // Tunnel.
   const FluidCase c = tunnelCase(o);
   const Units units = c.units();
@@ -98,6 +99,17 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
   ObstacleLinks<L, Real> links(tunnel, obstacles);
   SpongeLayer<L, Real> sponge(tunnel, {SpongeFace{1, n / 16, 0.05}}, 1.0, {}, false);
   const InletLayer<L, Real> inlet(tunnel, {0});
+  // The bulk and the tunnel trade their population arrays after every group
+  // of steps, so each runs on both: where an array lands in memory changed
+  // the same kernel's speed by up to 6.7 % between processes (two bulk boxes,
+  // one allocated before the tunnel, one after), as much as the boundaries
+  // cost. The values are each other's (both even, at rest or nearly); the
+  // kernels' speed does not depend on them.
+  const bool trade = bulk.blocks().size() == tunnel.blocks().size();
+  auto tradePopulations = [&] {
+    if (!trade) return;
+    for (std::size_t lb = 0; lb < bulk.blocks().size(); ++lb) std::swap(bulk.blocks()[lb].f, tunnel.blocks()[lb].f);
+  };
 
   long steps = o.steps;
   if (steps <= 0) {
@@ -109,7 +121,7 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
     MPI_Allreduce(MPI_IN_PLACE, &dt, 1, MPI_DOUBLE, MPI_MAX, comm);
     steps = std::max(4L, long(2.0 / dt));
   }
-  steps = (steps + 3) / 4 * 4;
+  steps = (steps + 7) / 8 * 8;  // groups of four, on each set of arrays in turn
   // The inlet layer and the sponge run inside the step, on each chunk the
   // kernel has loaded (as CaseFluid::step does), too finely to be timed
   // call by call: their share is the difference to steps without them.
@@ -130,15 +142,21 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
   // four), so a change of machine load during the run affects all alike:
   // the bulk, the tunnel, and the tunnel without its layers.
   double bulkTime = 0, stepTime = 0, linkTime = 0, bareTime = 0;
-  std::vector<double> groupOverheads;  // one per group of four steps: how much the host's drift moves it
+  double bulkTimes[2] = {0, 0};  // on its own arrays, on the tunnel's
+  // One per two groups of four steps (one on each set of arrays): how much
+  // the host's drift moves the ratio.
+  std::vector<double> groupOverheads;
+  double pairBulk = 0, pairTunnel = 0;
   const double bulkCells = double(bulkDomain.allocatedCells()), tunnelCells = double(domain.allocatedCells());
   for (long i = 0; i < steps; i += 4) {
     MPI_Barrier(comm);
     const auto a0 = Clock::now();
+    const int which = int(i / 4 % 2);
     for (int k = 0; k < 4; ++k) bulk.step();
     MPI_Barrier(comm);
     const double bulkGroup = seconds(a0, Clock::now());
     bulkTime += bulkGroup;
+    bulkTimes[which] += bulkGroup;
     double tunnelGroup = 0;
     for (int k = 0; k < 4; ++k) {
       const auto a = Clock::now();
@@ -150,7 +168,12 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
       linkTime += seconds(b, d);
       tunnelGroup += seconds(a, d);
     }
-    groupOverheads.push_back((tunnelGroup / tunnelCells) / (bulkGroup / bulkCells) - 1);
+    pairBulk += bulkGroup;
+    pairTunnel += tunnelGroup;
+    if (which == 1) {
+      groupOverheads.push_back((pairTunnel / tunnelCells) / (pairBulk / bulkCells) - 1);
+      pairBulk = pairTunnel = 0;
+    }
     MPI_Barrier(comm);
     for (int k = 0; k < 4; ++k) {
       const auto a = Clock::now();
@@ -158,9 +181,11 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
       bareTime += seconds(a, Clock::now());
       links.apply(tunnel);
     }
+    tradePopulations();
     MPI_Barrier(comm);
   }
   const double tunnelTime = stepTime + linkTime;
+  r.bulkPlacement = trade && bulkTimes[0] > 0 ? bulkTimes[1] / bulkTimes[0] - 1 : 0;
   r.cells = bulkDomain.allocatedCells();
   r.tunnelCells = domain.allocatedCells();
   r.steps = steps;

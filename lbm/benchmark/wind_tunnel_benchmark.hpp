@@ -5,7 +5,8 @@
 // gust table, pressure outlet with a sponge, slip sides and top, wall
 // ground, a box building and a cylinder mast with Bouzidi walls and loads).
 // The overhead is (tunnel time per cell - bulk time per cell) / bulk time
-// per cell, with the separate passes also timed on their own.
+// per cell, with the separate passes also timed on their own; the two
+// trade their population arrays after every group of steps.
 #include "lbm/kernel/collision_model.hpp"
 
 #include <mpi.h>
@@ -21,16 +22,21 @@ struct WindTunnelBenchmarkOptions {
   CollisionParams collision{};
   int cells = 128;
   int blockSize = 32;
-  int steps = 0;  // 0: about two seconds per variant; rounded up to a multiple of 4
+  int steps = 0;  // 0: about two seconds per variant; rounded up to a multiple of 8
 };
 
 struct WindTunnelBenchmarkResult {
   double bulkSecondsPerCell = 0, tunnelSecondsPerCell = 0;
   double overhead = 0;  // (tunnel - bulk) / bulk
-  // The same ratio for each group of four interleaved steps (bulk, then
-  // tunnel): its quartiles and median. Their spread is the host's drift
-  // within the run (other guests' memory traffic slows the tunnel's
-  // scattered boundary accesses more than the bulk's streams).
+  // The bulk kernel on the tunnel's population arrays against its own, -1:
+  // what the arrays' place in memory alone does to the same kernel (0 when
+  // the tunnel has fewer blocks and the two cannot trade arrays).
+  double bulkPlacement = 0;
+  // The same ratio for each eight interleaved steps (bulk, then tunnel, in
+  // two groups of four, one on each set of arrays): its quartiles and
+  // median. Their spread is the host's drift within the run (other guests'
+  // memory traffic slows the tunnel's scattered boundary accesses more than
+  // the bulk's streams).
   std::array<double, 3> groupOverhead{};
   // Of the tunnel time: the step (kernel, ghost exchange, and the inlet layer
   // and sponge that run inside it chunk by chunk), the obstacle links after

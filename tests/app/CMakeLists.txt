@@ -73,5 +73,5 @@ velarium_test(app_obstacle_loads SOURCES test_obstacle_loads.cpp LIBS velarium_a
 # The wind-tunnel bench runs on a small box and reports its parts (its
 # numbers are speed, measured by the bench itself, not asserted here).
 add_test(NAME app.bench_wind_tunnel_runs
-         COMMAND sh -c "\"$0\" bench --wind-tunnel --cells 32 --block 16 --steps 8 --json | jq -e '.bulk_ns_per_cell > 0 and .tunnel_ns_per_cell > 0 and .steps == 8 and .sponge_cells > 0 and .obstacle_links > 0 and (.overhead_quartiles | length == 3 and .[0] <= .[1] and .[1] <= .[2])'" $<TARGET_FILE:velarium>)
+         COMMAND sh -c "\"$0\" bench --wind-tunnel --cells 32 --block 16 --steps 8 --json | jq -e '.bulk_ns_per_cell > 0 and .tunnel_ns_per_cell > 0 and .steps == 8 and .sponge_cells > 0 and .obstacle_links > 0 and (.bulk_placement | type == "number") and (.overhead_quartiles | length == 3 and .[0] <= .[1] and .[1] <= .[2])'" $<TARGET_FILE:velarium>)
 set_tests_properties(app.bench_wind_tunnel_runs PROPERTIES ENVIRONMENT "${_env}" LABELS "mpi1;contract" TIMEOUT 120)
