@@ -8,6 +8,8 @@
 #include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string>
+#include <vector>
 
 namespace velarium::app {
 
@@ -18,6 +20,7 @@ struct BenchArgs {
   bool les = false;
   bool json = false;
   bool windTunnel = false;
+  std::vector<std::string> without;
 };
 }  // namespace
 
@@ -37,6 +40,10 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
   cmd->add_flag("--json", args->json, "one JSON object on one line");
   cmd->add_flag("--wind-tunnel", args->windTunnel,
                 "cost of inlet, outlet, sponge, slip sides and obstacles relative to the bulk kernel (same run)");
+  cmd->add_option("--without", args->without,
+                  "with --wind-tunnel: parts left out, to see what each costs (compare the overheads of two runs)")
+      ->check(CLI::IsMember({"obstacles", "sponge", "inlet_layer", "turbulence", "profile", "outlet", "inlet"}))
+      ->delimiter(',');
   cmd->callback([args, &exitCode] {
     auto& o = args->o;
     o.collision.model = args->collision == "bgk" ? lbm::CollisionModel::BGK
@@ -53,6 +60,7 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
       w.cells = o.cells;
       w.blockSize = o.blockSize;
       w.steps = o.steps;
+      w.without = args->without;
       const auto t = lbm::runWindTunnelBenchmark(w, MPI_COMM_WORLD);
       int r0 = 0;
       MPI_Comm_rank(MPI_COMM_WORLD, &r0);
@@ -70,6 +78,7 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
       exitCode = 0;
       return;
     }
+    if (!args->without.empty()) throw CLI::ValidationError("--without", "only with --wind-tunnel");
     const auto r = lbm::runLatticeBenchmark(o, MPI_COMM_WORLD);
     int rank = 0;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);

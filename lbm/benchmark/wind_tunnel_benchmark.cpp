@@ -65,6 +65,17 @@ FluidCase tunnelCase(const WindTunnelBenchmarkOptions& o) {
   mast.radius = n / 32.0;
   mast.length = n / 2.0;
   c.obstacles = {building, mast};
+  if (o.leaves("obstacles")) c.obstacles.clear();
+  if (o.leaves("turbulence")) {
+    in.turbulence = {};
+    in.timeFactor = TimeTable();
+  }
+  if (o.leaves("profile")) in.profile = Profile::Uniform;
+  if (o.leaves("outlet")) {
+    c.faces[1].type = FaceType::Slip;
+    c.faces[1].spongeThickness = 0;
+  }
+  if (o.leaves("inlet")) in.type = FaceType::Slip;
   return c;
 }
 
@@ -97,8 +108,10 @@ WindTunnelBenchmarkResult run(const WindTunnelBenchmarkOptions& o, MPI_Comm comm
     u = {u0, 0, 0};
   });
   ObstacleLinks<L, Real> links(tunnel, obstacles);
-  SpongeLayer<L, Real> sponge(tunnel, {SpongeFace{1, n / 16, 0.05}}, 1.0, {}, false);
-  const InletLayer<L, Real> inlet(tunnel, {0});
+  const bool withSponge = !o.leaves("sponge") && !o.leaves("outlet");
+  SpongeLayer<L, Real> sponge(tunnel, withSponge ? std::vector{SpongeFace{1, n / 16, 0.05}} : std::vector<SpongeFace>{},
+                              1.0, {}, false);
+  const InletLayer<L, Real> inlet(tunnel, o.leaves("inlet_layer") ? std::vector<int>{} : std::vector<int>{0});
   // The bulk and the tunnel trade their population arrays after every group
   // of steps, so each runs on both: where an array lands in memory changed
   // the same kernel's speed by up to 6.7 % between processes (two bulk boxes,

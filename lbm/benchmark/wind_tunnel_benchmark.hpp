@@ -11,8 +11,10 @@
 
 #include <mpi.h>
 
+#include <algorithm>
 #include <array>
 #include <string>
+#include <vector>
 
 namespace velarium::lbm {
 
@@ -23,6 +25,12 @@ struct WindTunnelBenchmarkOptions {
   int cells = 128;
   int blockSize = 32;
   int steps = 0;  // 0: about two seconds per variant; rounded up to a multiple of 8
+  // Parts left out, to see what each costs (the difference of two runs'
+  // overheads): obstacles, sponge, inlet_layer, turbulence (and the gust
+  // table), profile (uniform inflow), outlet (slip instead of pressure),
+  // inlet (slip instead of velocity).
+  std::vector<std::string> without;
+  bool leaves(const std::string& part) const { return std::find(without.begin(), without.end(), part) != without.end(); }
 };
 
 struct WindTunnelBenchmarkResult {

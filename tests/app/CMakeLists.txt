@@ -73,5 +73,13 @@ velarium_test(app_obstacle_loads SOURCES test_obstacle_loads.cpp LIBS velarium_a
 # The wind-tunnel bench runs on a small box and reports its parts (its
 # numbers are speed, measured by the bench itself, not asserted here).
 add_test(NAME app.bench_wind_tunnel_runs
-         COMMAND sh -c "\"$0\" bench --wind-tunnel --cells 32 --block 16 --steps 8 --json | jq -e '.bulk_ns_per_cell > 0 and .tunnel_ns_per_cell > 0 and .steps == 8 and .sponge_cells > 0 and .obstacle_links > 0 and (.bulk_placement | type == "number") and (.overhead_quartiles | length == 3 and .[0] <= .[1] and .[1] <= .[2])'" $<TARGET_FILE:velarium>)
+         COMMAND sh -c "\"$0\" bench --wind-tunnel --cells 32 --block 16 --steps 8 --json | jq -e '.bulk_ns_per_cell > 0 and .tunnel_ns_per_cell > 0 and .steps == 8 and .sponge_cells > 0 and .obstacle_links > 0 and .bulk_placement > -1 and (.overhead_quartiles | length == 3 and .[0] <= .[1] and .[1] <= .[2])'" $<TARGET_FILE:velarium>)
 set_tests_properties(app.bench_wind_tunnel_runs PROPERTIES ENVIRONMENT "${_env}" LABELS "mpi1;contract" TIMEOUT 120)
+# --without leaves parts out (what each costs is the difference of two runs).
+add_test(NAME app.bench_wind_tunnel_without
+         COMMAND sh -c "\"$0\" bench --wind-tunnel --cells 32 --block 16 --steps 8 --json --without obstacles,sponge,turbulence | jq -e '.obstacle_links == 0 and .sponge_cells == 0 and .tunnel_ns_per_cell > 0'" $<TARGET_FILE:velarium>)
+set_tests_properties(app.bench_wind_tunnel_without PROPERTIES ENVIRONMENT "${_env}" LABELS "mpi1;contract" TIMEOUT 120)
+add_test(NAME app.bench_without_needs_wind_tunnel COMMAND velarium bench --steps 4 --without sponge)
+set_tests_properties(app.bench_without_needs_wind_tunnel PROPERTIES ENVIRONMENT "${_env}" LABELS "mpi1;contract" TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "only with --wind-tunnel")
+
