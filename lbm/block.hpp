@@ -38,7 +38,9 @@ struct Block {
   AlignedBuffer<Real> force;           // Fx, Fy, Fz arrays (lattice units) or empty
   AlignedBuffer<Real> boundary;        // ux, uy, uz, rho arrays or empty (see kernel)
   AlignedBuffer<Real> lesScale;        // wall-damped LES: (l / C_s dx)^2 per cell, or empty (undamped)
-  std::vector<std::uint8_t> bulkChunk;  // per SIMD chunk of each interior row (y,z): all its cells fluid (vector path)
+  // Per SIMD chunk of each interior row (y,z): 1 all its cells fluid, 2 some
+  // (both on the vector path, 2 storing only its fluid lanes), 0 none.
+  std::vector<std::uint8_t> bulkChunk;
   std::vector<std::uint8_t> hookedChunk;  // per chunk (ChunkLayout, last one of a row may be short): a pass
                                           // changes it in the even step (Fluid::hookChunk), or empty
   std::vector<EdgeLink> edgeLinks;     // links of vector-path cells to non-fluid cells, plane by plane

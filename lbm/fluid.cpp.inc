@@ -100,10 +100,10 @@ inline void mergeEdgeLinkRuns(std::vector<EdgeLink>& links, std::size_t first) {
 template <class L, class Real>
 void Fluid<L, Real>::classifyRows() {
   const int n = shape_.n;
-  // Each SIMD chunk of a row whose cells are all fluid goes through the
-  // vector path; the other chunks and the rest of the row (n not a multiple
-  // of the chunk) take the scalar path with its rules, so a row through an
-  // obstacle is scalar only in the chunks that hold solid cells.
+  // Each SIMD chunk of a row that holds fluid cells goes through the vector
+  // path, with the links of its fluid cells to non-fluid ones as edge links
+  // (a chunk cut by an obstacle stores only its fluid lanes); the rest of the
+  // row (n not a multiple of the chunk) takes the scalar path with its rules.
   constexpr int W = simdLanes<Real>();
   const int chunks = n / W;
   for (auto& b : blocks_) {
@@ -113,13 +113,13 @@ void Fluid<L, Real>::classifyRows() {
     for (int z = 1; z <= n; ++z) {
       for (int y = 1; y <= n; ++y)
         for (int c = 0; c < chunks; ++c) {
-          bool all = true;
-          for (int x = c * W + 1; x <= c * W + W && all; ++x)
-            all = CellType(b.type[shape_.index(x, y, z)]) == CellType::Fluid;
-          b.bulkChunk[(std::size_t(z - 1) * n + (y - 1)) * chunks + c] = all;
-          if (!all) continue;
+          int fluid = 0;
+          for (int x = c * W + 1; x <= c * W + W; ++x)
+            fluid += CellType(b.type[shape_.index(x, y, z)]) == CellType::Fluid;
+          b.bulkChunk[(std::size_t(z - 1) * n + (y - 1)) * chunks + c] = fluid == W ? 1 : fluid > 0 ? 2 : 0;
           for (int x = c * W + 1; x <= c * W + W; ++x) {
             const auto idx = shape_.index(x, y, z);
+            if (CellType(b.type[idx]) != CellType::Fluid) continue;
             for (int i = 1; i < L::Q; ++i) {
               const auto far = idx + shape_.offset(L::c[i][0], L::c[i][1], L::c[i][2]);
               const std::uint8_t t = b.type[far];

@@ -182,6 +182,38 @@ __attribute__((noinline)) void updateMixedChunk(Block<Real>& b, const BlockShape
   }
 }
 
+// A SIMD chunk that holds both fluid and non-fluid cells (cut by an obstacle
+// surface), on the vector path: all lanes are loaded and collided as in the
+// bulk, the fluid lanes' links to non-fluid cells being edge links
+// (boundary_links.hpp) like a bulk chunk's, and only the fluid lanes are
+// stored. A non-fluid lane's values are never stored, so whatever its slots
+// hold stays inside it. (Through the scalar rules, loadCell/storeCell per
+// link, these chunks cost about 0.015 of the wind-tunnel bench's bulk time.)
+// Not inlined, so the bulk loop of updatePlane stays as small as before.
+template <class L, class Real, CollisionModel M, bool LES, bool Forced, bool Odd>
+__attribute__((noinline)) void updateMaskedChunk(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k,
+                                                 std::ptrdiff_t base, const Real* fx, const Real* fy, const Real* fz,
+                                                 const Real* ls) {
+  constexpr int Q = L::Q;
+  constexpr int W = simdLanes<Real>();
+  const std::size_t cells = s.cells;
+  bool fluid[W];
+  for (int w = 0; w < W; ++w) fluid[w] = CellType(b.type[base + w]) == CellType::Fluid;
+  Real f[Q][W];
+  staticFor<Q>([&]<int i>() {
+    const Real* src = Odd ? b.pop(L::opposite[i], cells) + base - linkOffset<L>(s, i) : b.pop(i, cells) + base;
+    for (int w = 0; w < W; ++w) f[i][w] = src[w];
+  });
+  collideChunk<L, Real, W, M, LES, Forced>(f, Forced ? fx + base : nullptr, Forced ? fy + base : nullptr,
+                                           Forced ? fz + base : nullptr, k, nullptr, nullptr, nullptr, nullptr,
+                                           ls ? ls + base : nullptr);
+  staticFor<Q>([&]<int i>() {
+    Real* dst = Odd ? b.pop(i, cells) + base + linkOffset<L>(s, i) : b.pop(L::opposite[i], cells) + base;
+    for (int w = 0; w < W; ++w)
+      if (fluid[w]) dst[w] = f[i][w];
+  });
+}
+
 // Updates all interior rows of plane z of one block. In an even step,
 // `chunkPass` (or null) is called for each chunk marked in b.hookedChunk:
 // on the vector path with the chunk the kernel has loaded, on the scalar path
@@ -212,7 +244,7 @@ __attribute__((flatten)) void updatePlane(Block<Real>& b, const BlockShape& s, c
     const std::size_t rowChunk = (std::size_t(z - 1) * n + std::size_t(y - 1)) * std::size_t(perRow);
     for (int x = 0; x < n; ++x) {
       const bool hookedChunk = hooked && x % W == 0 && hooked[rowChunk + std::size_t(x / W)];
-      if (x % W == 0 && x / W < chunks && bulk[x / W]) {
+      if (x % W == 0 && x / W < chunks && bulk[x / W] == 1) {
         const std::ptrdiff_t base = row + x;
         Real f[Q][W];
         staticFor<Q>([&]<int i>() {
@@ -247,7 +279,7 @@ __attribute__((flatten)) void updatePlane(Block<Real>& b, const BlockShape& s, c
                            [&](Real* f, int width) { (*chunkPass)(localBlock, chunk, f, width); });
       }
       if (x % W == 0 && x / W < chunks) {
-        updateMixedChunk<L, Real, W, M, LES, Forced, Odd>(b, s, k, row + x, fx, fy, fz, ls, bv);
+        if (bulk[x / W]) updateMaskedChunk<L, Real, M, LES, Forced, Odd>(b, s, k, row + x, fx, fy, fz, ls);
         x += W - 1;
         continue;
       }
