@@ -21,9 +21,10 @@
 //             in, if it does (an inlet edge: a plain bounce-back there held
 //             the cell's tangential velocity at rest, and the top row behind
 //             an inlet under a slip top ran 20 % slow, lbm/validation/README.md).
-// SIMD chunks of a row whose cells are all fluid take the vectorized bulk
-// path; their links to non-fluid neighbours are handled around it
-// (boundary_links.hpp).
+// SIMD chunks of a row that hold fluid cells take the vectorized bulk path;
+// their fluid cells' links to non-fluid neighbours are handled around it
+// (boundary_links.hpp), and a chunk cut by an obstacle stores only its fluid
+// lanes (updateMaskedChunk).
 #include <algorithm>
 
 #include "lbm/block.hpp"
@@ -145,14 +146,13 @@ inline void storeCell(Block<Real>& b, const BlockShape& s, std::ptrdiff_t x, con
   });
 }
 
-// W cells that hold non-fluid cells (a SIMD chunk cut by an obstacle
-// surface, or W = 1 for a cell of a row's remainder): each fluid cell's
-// populations are gathered through the link rules, the W lanes are collided
-// as one vector (with LES the scalar collision was what such a chunk cost),
-// and each fluid cell is scattered back through the rules, keeping its
-// velocity for a neighbouring pressure boundary. Non-fluid lanes collide a
-// rest state and are not stored. Not inlined: such cells are rare, and the
-// bulk loop of updatePlane stays as small as before.
+// W cells through the link rules (updatePlane uses W = 1, for the cells of
+// a row's remainder, n not a multiple of the chunk): each fluid cell's
+// populations are gathered through the rules, the W lanes are collided as
+// one vector, and each fluid cell is scattered back through the rules,
+// keeping its velocity for a neighbouring pressure boundary. Non-fluid
+// lanes collide a rest state and are not stored. Not inlined: such cells
+// are rare, and the bulk loop of updatePlane stays as small as before.
 template <class L, class Real, int W, CollisionModel M, bool LES, bool Forced, bool Odd>
 __attribute__((noinline)) void updateMixedChunk(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k,
                                                 std::ptrdiff_t base, const Real* fx, const Real* fy, const Real* fz,
