@@ -188,7 +188,7 @@ __attribute__((noinline)) void updateMixedChunk(Block<Real>& b, const BlockShape
 // (boundary_links.hpp) like a bulk chunk's, and only the fluid lanes are
 // stored. A non-fluid lane's values are never stored, so whatever its slots
 // hold stays inside it. (Through the scalar rules, loadCell/storeCell per
-// link, these chunks cost about 0.015 of the wind-tunnel bench's bulk time.)
+// link, these chunks cost about 0.03 of the wind-tunnel bench's bulk time.)
 // Not inlined, so the bulk loop of updatePlane stays as small as before.
 template <class L, class Real, CollisionModel M, bool LES, bool Forced, bool Odd>
 __attribute__((noinline)) void updateMaskedChunk(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k,
