@@ -428,6 +428,7 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
     if (stencils_.computes(p)) gather_[std::size_t(p) * 5 + 3] = slip(p);
 
   force_.assign(np, {0, 0, 0});
+  dF_.resize(np);
   for (int it = 0; it < params_.iterations; ++it) {
     if (it > 0) {
       interpolateVelocity(result_, comm);
@@ -449,7 +450,9 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
         ++p;
       }
     }
-    // Spread in marker order: every rank adds to a cell in the same order.
+    // Spread in marker order: every rank (and thread) adds to a cell in the
+    // same order.
+#pragma omp parallel for schedule(static)
     for (int p = 0; p < np; ++p) {
       if (!stencils_.computes(p)) continue;
       std::array<double, 3> dF = error(p);
@@ -457,8 +460,9 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
         dF[d] *= 2 * rhoM_[p];
         force_[p][d] += dF[d];
       }
-      stencils_.spread(p, dF, scale_[p]);
+      dF_[p] = dF;
     }
+    stencils_.spreadAll(dF_, scale_);
   }
   // The slip left after the k iterations takes one more velocity pass; it
   // serves only the report, so it is skipped when not asked for.

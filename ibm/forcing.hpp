@@ -147,7 +147,7 @@ class Forcing {
   Stencils stencils_;
   // Per-step work arrays, kept so their memory is reused.
   std::vector<double> first_, result_, splitBuf_, gather_, W_, rhoM_, scale_;
-  std::vector<std::array<double, 3>> uM_, force_;
+  std::vector<std::array<double, 3>> uM_, force_, dF_;  // dF_: this iteration's force change per marker
   std::vector<std::array<Real, 3>> saved_;  // force before the last apply, per stencils_.cells()
   bool withdrawable_ = false;
   bool measureSlip_ = true;

@@ -3,6 +3,7 @@
 #include "lbm/cell_type.hpp"
 
 #include <mpi.h>
+#include <omp.h>
 
 #include <algorithm>
 #include <cmath>
@@ -345,6 +346,102 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
   lastI0_ = i0_;
   built_ = true;
   return true;
+}
+
+void Stencils::planSpread(int threads) {
+  SpreadPlan& plan = spreadPlan_;
+  plan.layout = layout_;
+  plan.items.assign(std::size_t(threads), {});
+  plan.bounds.assign(std::size_t(threads) + 1, 0);
+  const int np = points();
+  const int cellsEnd = int(stride_);
+  // Row of each compact index (gaps and the room past the end: -1), each
+  // row's terms (strips and general slots), and the places a thread's range
+  // must not end at: inside a strip (a narrow kernel's padding reaches past
+  // its row).
+  std::vector<int> rowOf(stride_, -1);
+  for (std::size_t q = 0; q < rows_.size(); ++q)
+    for (int x = 0; x < rows_[q].length; ++x) rowOf[std::size_t(rows_[q].compact + x)] = int(q);
+  std::vector<long> work(rows_.size(), 0);
+  std::vector<std::uint8_t> inside(stride_ + 1, 0);
+  for (int p = 0; p < np; ++p) {
+    if (!computes(p)) continue;
+    const Marker& m = markers_[p];
+    if (m.general < 0) {
+      forRows([&](int jy, int jz) {
+        const int i = m.row[jy + 4 * jz];
+        if (rowOf[i] >= 0) ++work[rowOf[i]];
+        for (int c = i + 1; c < i + 4; ++c) inside[c] = 1;
+      });
+    } else {
+      const std::size_t g = std::size_t(m.general) * kSlots;
+      for (int k = 0; k < kSlots; ++k)
+        if (const int i = gIndex_[g + k]; i >= 0 && rowOf[i] >= 0) ++work[rowOf[i]];
+    }
+  }
+  long total = 0;
+  for (long w : work) total += w;
+  // Ends at row starts, each about where its share of the terms is reached.
+  long sum = 0;
+  int t = 1;
+  for (std::size_t q = 0; q < rows_.size() && t < threads; ++q) {
+    const int start = rows_[q].compact;
+    while (t < threads && sum >= total * t / threads && !inside[start]) plan.bounds[std::size_t(t++)] = start;
+    sum += work[q];
+  }
+  for (; t <= threads; ++t) plan.bounds[std::size_t(t)] = cellsEnd;
+  auto threadOf = [&](int i) {
+    return int(std::upper_bound(plan.bounds.begin() + 1, plan.bounds.end() - 1, i) - (plan.bounds.begin() + 1));
+  };
+  std::vector<std::uint32_t> masks(std::size_t(threads), 0u);
+  for (int p = 0; p < np; ++p) {
+    if (!computes(p)) continue;
+    const Marker& m = markers_[p];
+    std::fill(masks.begin(), masks.end(), 0u);
+    if (m.general < 0) {
+      forRows([&](int jy, int jz) { masks[std::size_t(threadOf(m.row[jy + 4 * jz]))] |= 1u << (jy + 4 * jz); });
+    } else {
+      const std::size_t g = std::size_t(m.general) * kSlots;
+      for (int k = 0; k < kSlots; ++k)
+        if (const int i = gIndex_[g + k]; i >= 0) masks[std::size_t(threadOf(i))] = 1;
+    }
+    for (int u = 0; u < threads; ++u)
+      if (masks[std::size_t(u)]) plan.items[std::size_t(u)].push_back({p, masks[std::size_t(u)]});
+  }
+}
+
+void Stencils::spreadAll(const std::vector<std::array<double, 3>>& dF, const std::vector<double>& scale) {
+  const int threads = omp_get_max_threads();
+  if (threads == 1) {  // (the plan's bookkeeping cost one thread 4 % of the forcing)
+    for (int p = 0; p < points(); ++p)
+      if (computes(p)) spread(p, dF[std::size_t(p)], scale[std::size_t(p)]);
+    return;
+  }
+  if (spreadPlan_.layout != layout_ || int(spreadPlan_.items.size()) != threads) planSpread(threads);
+  std::uint32_t allRows = 0;
+  forRows([&](int jy, int jz) { allRows |= 1u << (jy + 4 * jz); });
+  double* f[3] = {field(FX), field(FY), field(FZ)};
+#pragma omp parallel for schedule(static, 1)
+  for (int t = 0; t < threads; ++t) {
+    const int lo = spreadPlan_.bounds[std::size_t(t)], hi = spreadPlan_.bounds[std::size_t(t) + 1];
+    for (const auto& item : spreadPlan_.items[std::size_t(t)]) {
+      const Marker& m = markers_[item.marker];
+      const auto& d = dF[std::size_t(item.marker)];
+      const double s = scale[std::size_t(item.marker)];
+      if (m.general < 0) {
+        if (item.rows == allRows) spreadFast<true>(m, allRows, d, s);
+        else spreadFast<false>(m, item.rows, d, s);
+        continue;
+      }
+      const std::size_t g = std::size_t(m.general) * kSlots;
+      for (int k = 0; k < kSlots; ++k) {
+        const int i = gIndex_[g + k];
+        if (i < lo || i >= hi) continue;  // (empty slots are -1)
+        const double ws = gWeight_[g + k] * s;
+        for (int c = 0; c < 3; ++c) f[c][i] += d[c] * ws;
+      }
+    }
+  }
 }
 
 }  // namespace velarium::ibm

@@ -158,6 +158,12 @@ class Stencils {
   void velocityPair(int p, int q, double* outP, double* outQ) const;
   // Adds dF * w * scale to F{X,Y,Z} in marker p's local slots.
   void spread(int p, const std::array<double, 3>& dF, double scale);
+  // spread(p, dF[p], scale[p]) for every marker this rank computes, bitwise
+  // as one after the other in marker order, on all threads: each thread
+  // owns a range of the compact cells and adds only there, still in marker
+  // order (SpreadPlan), so every cell gets its terms in the same order
+  // whatever the thread count. (In one thread it was a third of the forcing.)
+  void spreadAll(const std::vector<std::array<double, 3>>& dF, const std::vector<double>& scale);
 
  private:
   const double* fieldPtr(Field f) const { return fields_.data() + std::size_t(f) * stride_; }
@@ -177,6 +183,22 @@ class Stencils {
     for (int jz = 0; jz < P; ++jz)
       for (int jy = 0; jy < P; ++jy) body(jy, jz);
   }
+
+  // Per thread: its compact range [lo, hi) and the markers with a slot
+  // there, in marker order, with the fast rows (bit jy + 4 jz) inside it.
+  // Range ends sit at row starts that no padded strip crosses.
+  struct SpreadPlan {
+    struct Item {
+      int marker;
+      std::uint32_t rows;  // fast markers; general ones test each slot
+    };
+    std::uint64_t layout = 0;
+    std::vector<int> bounds;  // threads + 1 compact indices
+    std::vector<std::vector<Item>> items;
+  };
+  void planSpread(int threads);
+  template <bool AllRows>
+  void spreadFast(const Marker& m, std::uint32_t rows, const std::array<double, 3>& dF, double scale);
 
   const lbm::Domain& domain_;
   Kernel kernel_;
@@ -206,6 +228,7 @@ class Stencils {
   std::vector<std::vector<int>> planeFirst_;  // per local block (empty: untouched), z = 1..n + 1
   std::uint64_t layout_ = 0;
   std::vector<std::uint8_t> touchedBlocks_;
+  SpreadPlan spreadPlan_;
   // What the last build saw.
   std::vector<std::array<long, 3>> i0_, lastI0_;  // first cell of each box
   std::vector<std::array<double, 3>> lastPoints_;
@@ -364,21 +387,30 @@ inline void Stencils::velocitySlots(int p, double* out) const {
   }
 }
 
+template <bool AllRows>
+inline void Stencils::spreadFast(const Marker& m, std::uint32_t rows, const std::array<double, 3>& dF, double scale) {
+  double* fx = field(FX);
+  double* fy = field(FY);
+  double* fz = field(FZ);
+  const simd::v4 px = simd::load(m.phi.data());
+  forRows([&](int jy, int jz) {
+    if (!AllRows && !(rows >> (jy + 4 * jz) & 1u)) return;
+    const double wyz = m.phi[4 + jy] * m.phi[8 + jz];
+    const int i = m.row[jy + 4 * jz];
+    const simd::v4 ws = (px * wyz) * scale;
+    simd::store(fx + i, simd::load(fx + i) + dF[0] * ws);
+    simd::store(fy + i, simd::load(fy + i) + dF[1] * ws);
+    simd::store(fz + i, simd::load(fz + i) + dF[2] * ws);
+  });
+}
+
 inline void Stencils::spread(int p, const std::array<double, 3>& dF, double scale) {
   const Marker& m = markers_[p];
   double* fx = field(FX);
   double* fy = field(FY);
   double* fz = field(FZ);
   if (m.general < 0) {
-    const simd::v4 px = simd::load(m.phi.data());
-    forRows([&](int jy, int jz) {
-      const double wyz = m.phi[4 + jy] * m.phi[8 + jz];
-      const int i = m.row[jy + 4 * jz];
-      const simd::v4 ws = (px * wyz) * scale;
-      simd::store(fx + i, simd::load(fx + i) + dF[0] * ws);
-      simd::store(fy + i, simd::load(fy + i) + dF[1] * ws);
-      simd::store(fz + i, simd::load(fz + i) + dF[2] * ws);
-    });
+    spreadFast<true>(m, 0, dF, scale);
     return;
   }
   const std::size_t g = std::size_t(m.general) * kSlots;

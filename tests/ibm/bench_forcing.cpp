@@ -6,6 +6,7 @@
 #include "lbm/lattice.hpp"
 
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <ctime>
 #include <cstdio>
@@ -20,12 +21,16 @@ using L = lbm::D3Q19;
 
 namespace {
 
-// CPU time of the process (all threads), not wall time: the machine is
+// One thread: CPU time of the process, not wall time: the machine is
 // shared, and a descheduled interval would land at random in either timing;
-// the ratio of the two CPU times is the cost share asked for.
+// the ratio of the two CPU times is the cost share asked for. More threads:
+// wall time (the process CPU time would add up the threads, and count the
+// spinning of a thread that waits for the others as work), best of the
+// repetitions as everywhere here.
+bool wallClock() { return omp_get_max_threads() > 1; }
 double seconds() {
   timespec t;
-  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+  clock_gettime(wallClock() ? CLOCK_MONOTONIC : CLOCK_PROCESS_CPUTIME_ID, &t);
   return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
@@ -43,7 +48,8 @@ TEST(Bench, ForcingAgainstFluidStep) {
     collision.les = true;
     collision.tau = 0.5 + 1e-6;
   }
-  std::printf("fluid step: %s%s\n", lbm::toString(collision.model), collision.les ? " + Smagorinsky" : "");
+  std::printf("fluid step: %s%s; %d thread(s), %s time\n", lbm::toString(collision.model),
+              collision.les ? " + Smagorinsky" : "", omp_get_max_threads(), wallClock() ? "wall" : "CPU");
   lbm::Fluid<L, double> fluid(domain, collision, {[](const std::array<long, 3>&) { return lbm::CellType::Fluid; }, {}, false, {}});
   fluid.initialize([](const std::array<long, 3>& c, double& rho, std::array<double, 3>& u) {
     rho = 1;

@@ -167,19 +167,27 @@ TEST(Forcing, OneAndTwoRanksBitwiseIdentical) {
 }
 
 // OpenMP over markers and cells: each marker's sums run in one thread in a
-// fixed order and spreading stays in marker order, so thread counts agree.
+// fixed order, and each thread spreads into its own cells in marker order,
+// so thread counts agree (3 threads: range ends in other places; Roma 3:
+// padded strips, which no range end may cut).
 TEST(Forcing, OneAndTwoThreadsBitwiseIdentical) {
   const int saved = omp_get_max_threads();
-  omp_set_num_threads(1);
-  const Result one = run(MPI_COMM_WORLD, 3, 4);
-  omp_set_num_threads(2);
-  const Result two = run(MPI_COMM_WORLD, 3, 4);
-  omp_set_num_threads(saved);
-  ASSERT_EQ(one.markerForce.size(), two.markerForce.size());
-  EXPECT_EQ(0, std::memcmp(one.markerForce.data(), two.markerForce.data(),
-                           one.markerForce.size() * sizeof(one.markerForce[0])));
-  ASSERT_EQ(one.cellForce.size(), two.cellForce.size());
-  for (const auto& [key, f] : one.cellForce) EXPECT_EQ(0, std::memcmp(f.data(), two.cellForce.at(key).data(), sizeof(f)));
+  for (auto k : {ibm::KernelType::Peskin4, ibm::KernelType::Roma3})
+    for (int threads : {2, 3}) {
+      omp_set_num_threads(1);
+      const Result one = run(MPI_COMM_WORLD, 3, 4, k);
+      omp_set_num_threads(threads);
+      const Result two = run(MPI_COMM_WORLD, 3, 4, k);
+      omp_set_num_threads(saved);
+      ASSERT_EQ(one.markerForce.size(), two.markerForce.size());
+      EXPECT_EQ(0, std::memcmp(one.markerForce.data(), two.markerForce.data(),
+                               one.markerForce.size() * sizeof(one.markerForce[0])))
+          << ibm::toString(k) << ", " << threads << " threads";
+      ASSERT_EQ(one.cellForce.size(), two.cellForce.size());
+      for (const auto& [key, f] : one.cellForce)
+        EXPECT_EQ(0, std::memcmp(f.data(), two.cellForce.at(key).data(), sizeof(f)))
+            << ibm::toString(k) << ", " << threads << " threads";
+    }
 }
 
 // Narrow kernels fill the 4-wide stencil with zero weights: the padding must
