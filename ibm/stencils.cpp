@@ -437,8 +437,8 @@ void Stencils::spreadAll(const std::vector<std::array<double, 3>>& dF, const std
       for (int k = 0; k < kSlots; ++k) {
         const int i = gIndex_[g + k];
         if (i < lo || i >= hi) continue;  // (empty slots are -1)
-        const double ws = gWeight_[g + k] * s;
-        for (int c = 0; c < 3; ++c) f[c][i] += d[c] * ws;
+        const double w = gWeight_[g + k];
+        for (int c = 0; c < 3; ++c) f[c][i] += (d[c] * s) * w;
       }
     }
   }

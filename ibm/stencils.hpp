@@ -156,7 +156,8 @@ class Stencils {
   template <int C, bool Weight = false>
   void sumPair(int p, int q, const std::array<Field, C>& fields, double* outP, double* outQ);
   void velocityPair(int p, int q, double* outP, double* outQ) const;
-  // Adds dF * w * scale to F{X,Y,Z} in marker p's local slots.
+  // Adds (dF * scale) * w to F{X,Y,Z} in marker p's local slots (the
+  // scaled force once per marker, not once per row).
   void spread(int p, const std::array<double, 3>& dF, double scale);
   // spread(p, dF[p], scale[p]) for every marker this rank computes, bitwise
   // as one after the other in marker order, on all threads: each thread
@@ -393,14 +394,15 @@ inline void Stencils::spreadFast(const Marker& m, std::uint32_t rows, const std:
   double* fy = field(FY);
   double* fz = field(FZ);
   const simd::v4 px = simd::load(m.phi.data());
+  const double d0 = dF[0] * scale, d1 = dF[1] * scale, d2 = dF[2] * scale;
   forRows([&](int jy, int jz) {
     if (!AllRows && !(rows >> (jy + 4 * jz) & 1u)) return;
     const double wyz = m.phi[4 + jy] * m.phi[8 + jz];
     const int i = m.row[jy + 4 * jz];
-    const simd::v4 ws = (px * wyz) * scale;
-    simd::store(fx + i, simd::load(fx + i) + dF[0] * ws);
-    simd::store(fy + i, simd::load(fy + i) + dF[1] * ws);
-    simd::store(fz + i, simd::load(fz + i) + dF[2] * ws);
+    const simd::v4 w = px * wyz;
+    simd::store(fx + i, simd::load(fx + i) + d0 * w);
+    simd::store(fy + i, simd::load(fy + i) + d1 * w);
+    simd::store(fz + i, simd::load(fz + i) + d2 * w);
   });
 }
 
@@ -417,10 +419,10 @@ inline void Stencils::spread(int p, const std::array<double, 3>& dF, double scal
   for (int k = 0; k < kSlots; ++k) {
     const int i = gIndex_[g + k];
     if (i < 0) continue;
-    const double ws = gWeight_[g + k] * scale;
-    fx[i] += dF[0] * ws;
-    fy[i] += dF[1] * ws;
-    fz[i] += dF[2] * ws;
+    const double w = gWeight_[g + k];
+    fx[i] += (dF[0] * scale) * w;
+    fy[i] += (dF[1] * scale) * w;
+    fz[i] += (dF[2] * scale) * w;
   }
 }
 
