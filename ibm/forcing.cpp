@@ -4,7 +4,6 @@
 #include "lbm/kernel/stream_collide.hpp"
 #include "lbm/lattice.hpp"
 
-#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -382,22 +381,8 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
     return p + 4 <= np && stencils_.computes(p) && stencils_.computes(p + 1) && stencils_.computes(p + 2) &&
            stencils_.computes(p + 3);
   };
-  // Groups of four markers, one group per task (on all threads): the whole
-  // group lane-wise where all four are computed here, else one by one.
-  auto forQuads = [&](auto&& four, auto&& one) {
-#pragma omp parallel for schedule(static)
-    for (int g = 0; g < (np + 3) / 4; ++g) {
-      const int p = 4 * g;
-      if (computed4(p)) {
-        four(p);
-        continue;
-      }
-      for (int q = p; q < std::min(p + 4, np); ++q)
-        if (stencils_.computes(q)) one(q);
-    }
-  };
-  forQuads(
-      [&](int p) {
+  for (int p = 0; p < np;) {
+    if (computed4(p)) {
       const auto lanes = [&](auto value) { return simd::v4{value(p), value(p + 1), value(p + 2), value(p + 3)}; };
       simd::v4 r[5];
       for (int k = 0; k < 5; ++k) r[k] = lanes([&](int q) { return first_[std::size_t(q) * 5 + k]; });
@@ -409,14 +394,18 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
         rhoM_[p + l] = rho[l];
         uM_[p + l] = {ux[l], uy[l], uz[l]};
       }
-      },
-      [&](int p) {
-        const double* r = &first_[std::size_t(p) * 5];
-        W_[p] = r[0];
-        scale_[p] = markers.area[p] / r[0];  // the spread's factor, once per step instead of once per iteration
-        rhoM_[p] = r[1] / r[0];
-        uM_[p] = {r[2] / r[0], r[3] / r[0], r[4] / r[0]};
-      });
+      p += 4;
+      continue;
+    }
+    if (stencils_.computes(p)) {
+      const double* r = &first_[std::size_t(p) * 5];
+      W_[p] = r[0];
+      scale_[p] = markers.area[p] / r[0];  // the spread's factor, once per step instead of once per iteration
+      rhoM_[p] = r[1] / r[0];
+      uM_[p] = {r[2] / r[0], r[3] / r[0], r[4] / r[0]};
+    }
+    ++p;
+  }
   // Per marker, gathered from its owner at the end: force (3), slip before, slip after.
   gather_.assign(std::size_t(np) * 5, 0.0);
   const bool freeSlip = params_.tangential == Tangential::FreeSlip;
@@ -435,7 +424,6 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
     const auto e = error(p);
     return std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
   };
-#pragma omp parallel for schedule(static)
   for (int p = 0; p < np; ++p)
     if (stencils_.computes(p)) gather_[std::size_t(p) * 5 + 3] = slip(p);
 
@@ -444,21 +432,23 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
   for (int it = 0; it < params_.iterations; ++it) {
     if (it > 0) {
       interpolateVelocity(result_, comm);
-      forQuads(
-          [&](int p) {  // as above
-            simd::v4 u[3], w;
-            for (int l = 0; l < 4; ++l) {
-              for (int d = 0; d < 3; ++d)
-                u[d][l] = first_[std::size_t(p + l) * 5 + 2 + d] + result_[std::size_t(p + l) * 3 + d];
-              w[l] = W_[p + l];
-            }
-            for (int d = 0; d < 3; ++d) u[d] /= w;
-            for (int l = 0; l < 4; ++l) uM_[p + l] = {u[0][l], u[1][l], u[2][l]};
-          },
-          [&](int p) {
+      for (int p = 0; p < np;) {
+        if (computed4(p)) {  // as above
+          simd::v4 u[3], w;
+          for (int l = 0; l < 4; ++l) {
             for (int d = 0; d < 3; ++d)
-              uM_[p][d] = (first_[std::size_t(p) * 5 + 2 + d] + result_[std::size_t(p) * 3 + d]) / W_[p];
-          });
+              u[d][l] = first_[std::size_t(p + l) * 5 + 2 + d] + result_[std::size_t(p + l) * 3 + d];
+            w[l] = W_[p + l];
+          }
+          for (int d = 0; d < 3; ++d) u[d] /= w;
+          for (int l = 0; l < 4; ++l) uM_[p + l] = {u[0][l], u[1][l], u[2][l]};
+          p += 4;
+          continue;
+        }
+        if (stencils_.computes(p))
+          for (int d = 0; d < 3; ++d) uM_[p][d] = (first_[std::size_t(p) * 5 + 2 + d] + result_[std::size_t(p) * 3 + d]) / W_[p];
+        ++p;
+      }
     }
     // Spread in marker order: every rank (and thread) adds to a cell in the
     // same order.
@@ -478,7 +468,6 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
   // serves only the report, so it is skipped when not asked for.
   const bool slipAfter = measureSlip_;
   if (slipAfter) interpolateVelocity(result_, comm);
-#pragma omp parallel for schedule(static)
   for (int p = 0; p < np; ++p) {
     if (stencils_.marker(p).owner != rank) continue;
     double* g = &gather_[std::size_t(p) * 5];
