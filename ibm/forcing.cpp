@@ -11,6 +11,8 @@
 #include <string>
 #include <utility>
 
+#include <omp.h>
+
 namespace velarium::ibm {
 
 using namespace detail;
@@ -451,18 +453,26 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
       }
     }
     // Spread in marker order: every rank (and thread) adds to a cell in the
-    // same order.
-#pragma omp parallel for schedule(static)
-    for (int p = 0; p < np; ++p) {
-      if (!stencils_.computes(p)) continue;
+    // same order. One thread: each marker's change spread at once (its
+    // arithmetic hides under the spread's stores; as a pass of its own it
+    // cost 0.1 ms a step here).
+    auto change = [&](int p) {
       std::array<double, 3> dF = error(p);
       for (int d = 0; d < 3; ++d) {
         dF[d] *= 2 * rhoM_[p];
         force_[p][d] += dF[d];
       }
-      dF_[p] = dF;
+      return dF;
+    };
+    if (omp_get_max_threads() == 1) {
+      for (int p = 0; p < np; ++p)
+        if (stencils_.computes(p)) stencils_.spread(p, change(p), scale_[p]);
+    } else {
+#pragma omp parallel for schedule(static)
+      for (int p = 0; p < np; ++p)
+        if (stencils_.computes(p)) dF_[p] = change(p);
+      stencils_.spreadAll(dF_, scale_);
     }
-    stencils_.spreadAll(dF_, scale_);
   }
   // The slip left after the k iterations takes one more velocity pass; it
   // serves only the report, so it is skipped when not asked for.

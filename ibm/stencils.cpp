@@ -412,7 +412,7 @@ void Stencils::planSpread(int threads) {
 
 void Stencils::spreadAll(const std::vector<std::array<double, 3>>& dF, const std::vector<double>& scale) {
   const int threads = omp_get_max_threads();
-  if (threads == 1) {  // (the plan's bookkeeping cost one thread 4 % of the forcing)
+  if (threads == 1) {  // (the plan's bookkeeping would cost one thread 4 % of the forcing)
     for (int p = 0; p < points(); ++p)
       if (computes(p)) spread(p, dF[std::size_t(p)], scale[std::size_t(p)]);
     return;
