@@ -26,7 +26,8 @@
 // k iterations work on compact scratch fields with 4-wide row strips. Only
 // the slots of markers split over ranks travel through MPI per pass, plus one
 // gather of the marker forces at the end. Sums run over markers with OpenMP
-// (one thread per marker, fixed order); spreading stays in marker order.
+// (one thread per marker, fixed order); spreads over threads that each own
+// a range of cells, every cell getting its terms in marker order.
 #include "ibm/kernels/kernel.hpp"
 #include "ibm/markers.hpp"
 #include "ibm/stencils.hpp"
