@@ -15,6 +15,8 @@
 #include <cstring>
 #include <functional>
 #include <string>
+#include <utility>
+#include <vector>
 
 using namespace velarium;
 using L = lbm::D3Q19;
@@ -63,8 +65,9 @@ TEST(Bench, ForcingAgainstFluidStep) {
   ibm::Markers markers(ibm::plateX(48.3, 0, 96, 0, 96), 1.0);  // 9216 markers
   ibm::Markers twice(ibm::plateX(48.3, 0, 96, 0, 96), 0.5);    // 4 times as many
   const int reps = std::getenv("IBM_BENCH_REPS") ? std::atoi(std::getenv("IBM_BENCH_REPS")) : 6;
-  // Force arrays on the plate's blocks exist in both timings, so the fluid
-  // time includes the forced kernel there.
+  // Force arrays on the plate's blocks exist in both step timings, so the
+  // "fluid step" includes the forced kernel there; the last line of the
+  // report compares with the same fluid without force arrays instead.
   fluid.clearForces();
   forcing.apply(fluid, markers);
   // The step with the forcing's hooks (ibm/forcing.hpp): the deferred
@@ -168,6 +171,7 @@ TEST(Bench, ForcingAgainstFluidStep) {
                   1e3 * sumInHook / std::max(1, n), 1e3 * plainStep, 1e3 * hookedBest);
     return;
   }
+  double bestUnforced = 1e9;
   double best = 1e9, bestHooked = 1e9, bestInHook = 1e9, bestIb = 1e9, bestIbPlain = 1e9, bestIb2 = 1e9, bestMoving = 1e9,
          bestCrossing = 1e9, bestIbSlip = 1e9;
   // No body force here, so withdrawing the last IB force replaces the
@@ -212,6 +216,18 @@ TEST(Bench, ForcingAgainstFluidStep) {
     timeStep(false);
     timeIb(markers, bestIbPlain, false);  // fixed, after a plain step
     timeIb(twice, bestIb2, false);        // 4x the markers, rebuilt
+    // The same fluid with no force arrays (a wind case without the IB):
+    // the forced kernel on the blocks the IB touches is the IB's cost too.
+    // Two steps, so that the rounds' step count stays odd (every timing
+    // meets both parities).
+    for (int k = 0; k < 2; ++k) {
+      std::vector<lbm::AlignedBuffer<double>> keep(fluid.blocks().size());
+      for (std::size_t b = 0; b < keep.size(); ++b) std::swap(keep[b], fluid.blocks()[b].force);
+      const double t0 = seconds();
+      fluid.step();
+      bestUnforced = std::min(bestUnforced, seconds() - t0);
+      for (std::size_t b = 0; b < keep.size(); ++b) std::swap(keep[b], fluid.blocks()[b].force);
+    }
   }
   // What the hook adds to the step: the larger of the time in its calls and
   // the difference of the best step times, against the faster step.
@@ -231,6 +247,15 @@ TEST(Bench, ForcingAgainstFluidStep) {
                 1e3 * bestInHook, 1e3 * (bestIb + hook), 100 * (bestIb + hook) / best, 1e3 * (bestMoving + hook),
                 100 * (bestMoving + hook) / best, 1e3 * (bestCrossing + hook), 100 * (bestCrossing + hook) / best,
                 1e3 * (bestIbSlip + hook), 100 * (bestIbSlip + hook) / best, 1e3 * bestIbPlain, 100 * bestIbPlain / best, twice.size(), 1e3 * bestIb2, bestIb2 / bestCrossing);
+  // Against a fluid step with no force arrays: the forced kernel on the
+  // touched blocks counted as IB cost as well.
+  const double forcedKernel = std::max(0.0, plainStep - bestUnforced);
+  if (rank == 0)
+    std::printf("fluid step without force arrays %.2f ms; the forced kernel on the blocks the IB touches adds %.2f ms; "
+                "IB fixed + forced kernel %.2f ms = %.1f %% of the step without them\n",
+                1e3 * bestUnforced, 1e3 * forcedKernel, 1e3 * (bestIb + hook + forcedKernel),
+                100 * (bestIb + hook + forcedKernel) / bestUnforced);
+  RecordProperty("ib_fraction_of_unforced_step", std::to_string((bestIb + hook + forcedKernel) / bestUnforced));
   RecordProperty("ib_fraction", std::to_string((bestMoving + hook) / best));
   // Issue 5 asks at most 10 % of a fluid step; reported, not asserted: the
   // measured ratio is above it (see ibm/README). Binning must stay linear:
