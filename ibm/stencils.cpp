@@ -412,7 +412,7 @@ void Stencils::planSpread(int threads) {
 
 void Stencils::spreadAll(const std::vector<std::array<double, 3>>& dF, const std::vector<double>& scale) {
   const int threads = omp_get_max_threads();
-  if (threads == 1) {  // (the plan's bookkeeping would cost one thread 4 % of the forcing)
+  if (threads == 1) {  // the marker loop itself: no plan to build
     for (int p = 0; p < points(); ++p)
       if (computes(p)) spread(p, dF[std::size_t(p)], scale[std::size_t(p)]);
     return;
@@ -420,7 +420,6 @@ void Stencils::spreadAll(const std::vector<std::array<double, 3>>& dF, const std
   if (spreadPlan_.layout != layout_ || int(spreadPlan_.items.size()) != threads) planSpread(threads);
   std::uint32_t allRows = 0;
   forRows([&](int jy, int jz) { allRows |= 1u << (jy + 4 * jz); });
-  double* f[3] = {field(FX), field(FY), field(FZ)};
 #pragma omp parallel for schedule(static, 1)
   for (int t = 0; t < threads; ++t) {
     const int lo = spreadPlan_.bounds[std::size_t(t)], hi = spreadPlan_.bounds[std::size_t(t) + 1];
@@ -428,18 +427,9 @@ void Stencils::spreadAll(const std::vector<std::array<double, 3>>& dF, const std
       const Marker& m = markers_[item.marker];
       const auto& d = dF[std::size_t(item.marker)];
       const double s = scale[std::size_t(item.marker)];
-      if (m.general < 0) {
-        if (item.rows == allRows) spreadFast<true>(m, allRows, d, s);
-        else spreadFast<false>(m, item.rows, d, s);
-        continue;
-      }
-      const std::size_t g = std::size_t(m.general) * kSlots;
-      for (int k = 0; k < kSlots; ++k) {
-        const int i = gIndex_[g + k];
-        if (i < lo || i >= hi) continue;  // (empty slots are -1)
-        const double w = gWeight_[g + k];
-        for (int c = 0; c < 3; ++c) f[c][i] += (d[c] * s) * w;
-      }
+      if (m.general >= 0) spreadGeneral(m, d, s, lo, hi);
+      else if (item.rows == allRows) spreadFast<true>(m, allRows, d, s);
+      else spreadFast<false>(m, item.rows, d, s);
     }
   }
 }

@@ -200,6 +200,8 @@ class Stencils {
   void planSpread(int threads);
   template <bool AllRows>
   void spreadFast(const Marker& m, std::uint32_t rows, const std::array<double, 3>& dF, double scale);
+  // A general marker's slots with compact index in [lo, hi).
+  void spreadGeneral(const Marker& m, const std::array<double, 3>& dF, double scale, int lo, int hi);
 
   const lbm::Domain& domain_;
   Kernel kernel_;
@@ -406,24 +408,25 @@ inline void Stencils::spreadFast(const Marker& m, std::uint32_t rows, const std:
   });
 }
 
-inline void Stencils::spread(int p, const std::array<double, 3>& dF, double scale) {
-  const Marker& m = markers_[p];
+inline void Stencils::spreadGeneral(const Marker& m, const std::array<double, 3>& dF, double scale, int lo, int hi) {
   double* fx = field(FX);
   double* fy = field(FY);
   double* fz = field(FZ);
-  if (m.general < 0) {
-    spreadFast<true>(m, 0, dF, scale);
-    return;
-  }
   const std::size_t g = std::size_t(m.general) * kSlots;
   for (int k = 0; k < kSlots; ++k) {
     const int i = gIndex_[g + k];
-    if (i < 0) continue;
+    if (i < lo || i >= hi) continue;  // (empty slots are -1)
     const double w = gWeight_[g + k];
     fx[i] += (dF[0] * scale) * w;
     fy[i] += (dF[1] * scale) * w;
     fz[i] += (dF[2] * scale) * w;
   }
+}
+
+inline void Stencils::spread(int p, const std::array<double, 3>& dF, double scale) {
+  const Marker& m = markers_[p];
+  if (m.general < 0) spreadFast<true>(m, 0, dF, scale);
+  else spreadGeneral(m, dF, scale, 0, int(stride_));
 }
 
 }  // namespace velarium::ibm
