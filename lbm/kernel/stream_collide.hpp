@@ -146,40 +146,29 @@ inline void storeCell(Block<Real>& b, const BlockShape& s, std::ptrdiff_t x, con
   });
 }
 
-// W cells through the link rules (updatePlane uses W = 1, for the cells of
-// a row's remainder, n not a multiple of the chunk): each fluid cell's
-// populations are gathered through the rules, the W lanes are collided as
-// one vector, and each fluid cell is scattered back through the rules,
-// keeping its velocity for a neighbouring pressure boundary. Non-fluid
-// lanes collide a rest state and are not stored. Not inlined: such cells
-// are rare, and the bulk loop of updatePlane stays as small as before.
-template <class L, class Real, int W, CollisionModel M, bool LES, bool Forced, bool Odd>
-__attribute__((noinline)) void updateMixedChunk(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k,
-                                                std::ptrdiff_t base, const Real* fx, const Real* fy, const Real* fz,
-                                                const Real* ls, const BoundaryView<Real>& bv) {
+// One cell of a row's remainder (n not a multiple of the chunk) through the
+// link rules: its populations gathered through the rules, collided as a
+// one-lane chunk, and scattered back through the rules, keeping its
+// velocity for a neighbouring pressure boundary. A non-fluid cell is left
+// as it is. Not inlined: such cells are rare, and the bulk loop of
+// updatePlane stays as small as before.
+template <class L, class Real, CollisionModel M, bool LES, bool Forced, bool Odd>
+__attribute__((noinline)) void updateRuleCell(Block<Real>& b, const BlockShape& s, const KernelConstants<Real>& k,
+                                              std::ptrdiff_t cell, const Real* fx, const Real* fy, const Real* fz,
+                                              const Real* ls, const BoundaryView<Real>& bv) {
   constexpr int Q = L::Q;
-  bool fluid[W];
-  bool any = false;
-  for (int w = 0; w < W; ++w) any |= fluid[w] = CellType(b.type[base + w]) == CellType::Fluid;
-  if (!any) return;
-  Real f[Q][W];
+  if (CellType(b.type[cell]) != CellType::Fluid) return;
   Real fl[Q];
-  for (int w = 0; w < W; ++w) {
-    if (fluid[w]) loadCell<L, Real, Odd>(b, s, base + w, fl, bv);
-    else std::fill(fl, fl + Q, Real(0));  // f - w_i = 0: at rest, rho = 1
-    for (int i = 0; i < Q; ++i) f[i][w] = fl[i];
-  }
-  Real rho[W], ux[W], uy[W], uz[W];
-  collideChunk<L, Real, W, M, LES, Forced>(f, Forced ? fx + base : nullptr, Forced ? fy + base : nullptr,
-                                           Forced ? fz + base : nullptr, k, rho, ux, uy, uz,
-                                           ls ? ls + base : nullptr);
-  for (int w = 0; w < W; ++w) {
-    if (!fluid[w]) continue;
-    for (int i = 0; i < Q; ++i) fl[i] = f[i][w];
-    const std::ptrdiff_t cell = base + w;
-    storeCell<L, Real, Odd>(b, s, cell, fl, bv, ux[w], uy[w], uz[w]);
-    if (bv.ux) { bv.ux[cell] = ux[w]; bv.uy[cell] = uy[w]; bv.uz[cell] = uz[w]; }
-  }
+  loadCell<L, Real, Odd>(b, s, cell, fl, bv);
+  Real f[Q][1];
+  for (int i = 0; i < Q; ++i) f[i][0] = fl[i];
+  Real rho[1], ux[1], uy[1], uz[1];
+  collideChunk<L, Real, 1, M, LES, Forced>(f, Forced ? fx + cell : nullptr, Forced ? fy + cell : nullptr,
+                                           Forced ? fz + cell : nullptr, k, rho, ux, uy, uz,
+                                           ls ? ls + cell : nullptr);
+  for (int i = 0; i < Q; ++i) fl[i] = f[i][0];
+  storeCell<L, Real, Odd>(b, s, cell, fl, bv, ux[0], uy[0], uz[0]);
+  if (bv.ux) { bv.ux[cell] = ux[0]; bv.uy[cell] = uy[0]; bv.uz[cell] = uz[0]; }
 }
 
 // A SIMD chunk that holds both fluid and non-fluid cells (cut by an obstacle
@@ -284,7 +273,7 @@ __attribute__((flatten)) void updatePlane(Block<Real>& b, const BlockShape& s, c
         continue;
       }
       // Cell by cell in the remainder of the row.
-      updateMixedChunk<L, Real, 1, M, LES, Forced, Odd>(b, s, k, row + x, fx, fy, fz, ls, bv);
+      updateRuleCell<L, Real, M, LES, Forced, Odd>(b, s, k, row + x, fx, fy, fz, ls, bv);
     }
   }
 }
