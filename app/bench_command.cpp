@@ -31,6 +31,8 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
   cmd->add_option("--precision", args->o.precision, "real type")->check(CLI::IsMember({"double", "float"}))->capture_default_str();
   cmd->add_option("--collision", args->collision, "collision model")->check(CLI::IsMember({"bgk", "trt", "regularized", "recursive_regularized"}))->capture_default_str();
   cmd->add_flag("--les", args->les, "Smagorinsky eddy viscosity");
+  cmd->add_flag("--forced", args->o.forced,
+                "a uniform body force on every cell: the forced (Guo) kernel, its bound counting the force reads");
   cmd->add_option("--cells", args->o.cells, "edge of the periodic box in cells")->check(CLI::Range(8, 1024))->capture_default_str();
   cmd->add_option("--block", args->o.blockSize, "block edge in cells")->check(CLI::Range(4, 512))->capture_default_str();
   cmd->add_option("--steps", args->o.steps, "time steps in all (0: batches of about 0.25 s)")->capture_default_str();
@@ -87,12 +89,12 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
       std::printf(
           "{\"mlups\": %.2f, \"bound_mlups\": %.2f, \"fraction\": %.3f, \"bandwidth_gbs\": %.2f, "
           "\"stream_copy_gbs\": %.2f, \"stream_triad_gbs\": %.2f, \"lattice\": \"%s\", \"precision\": \"%s\", "
-          "\"collision\": \"%s\", \"les\": %s, \"cells\": %ld, \"threads\": %d, \"ranks\": %d}\n",
+          "\"collision\": \"%s\", \"les\": %s, \"forced\": %s, \"cells\": %ld, \"threads\": %d, \"ranks\": %d}\n",
           r.mlups, r.boundMlups, r.fraction, r.bandwidthGBs, r.streamCopyGBs, r.streamTriadGBs, o.lattice.c_str(),
-          o.precision.c_str(), args->collision.c_str(), args->les ? "true" : "false", r.cells, r.threads, r.ranks);
+          o.precision.c_str(), args->collision.c_str(), args->les ? "true" : "false", o.forced ? "true" : "false", r.cells, r.threads, r.ranks);
     } else {
-      std::printf("%s %s %s%s, %ld cells, %d rank(s) x %d thread(s), %ld steps\n", o.lattice.c_str(),
-                  o.precision.c_str(), args->collision.c_str(), args->les ? "+les" : "", r.cells, r.ranks, r.threads,
+      std::printf("%s %s %s%s%s, %ld cells, %d rank(s) x %d thread(s), %ld steps\n", o.lattice.c_str(),
+                  o.precision.c_str(), args->collision.c_str(), args->les ? "+les" : "", o.forced ? ", forced" : "", r.cells, r.ranks, r.threads,
                   r.steps);
       std::printf("  kernel        %8.1f MLUPS\n", r.mlups);
       std::printf("  bound         %8.1f MLUPS  (in-place %d-array sweep: %.1f GB/s)\n", r.boundMlups,

@@ -7,6 +7,7 @@
 #include <omp.h>
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -45,6 +46,15 @@ void measure(const BenchmarkOptions& o, MPI_Comm comm, BenchmarkResult& r) {
     rho = 1;
     u = {0.05 * std::sin(twoPi * c[1] / n), 0.05 * std::sin(twoPi * c[2] / n), 0.05 * std::sin(twoPi * c[0] / n)};
   });
+  // A body force small enough not to accelerate the flow noticeably over the
+  // run: the point is the forced kernel's cost, whose force arrays it reads.
+  if (o.forced) {
+    const std::size_t cells = BlockShape(spec.blockSize).cells;
+    for (std::size_t b = 0; b < domain.localBlocks().size(); ++b) {
+      Real* f = fluid.force(int(b));
+      std::fill(f, f + cells, Real(1e-7));
+    }
+  }
   // The bound: every rank sweeps as many cells as it updates.
   InPlaceSweep sweep(L::Q, domain.localBlocks().size() * std::size_t(spec.blockSize) * spec.blockSize * spec.blockSize,
                      int(sizeof(Real)));
@@ -68,7 +78,8 @@ void measure(const BenchmarkOptions& o, MPI_Comm comm, BenchmarkResult& r) {
   r.steps = batch * o.rounds;
   r.mlups = double(domain.allocatedCells()) * double(batch) / bestKernel / 1e6;
   r.bandwidthGBs = bytes / bestSweep / 1e9;
-  r.boundMlups = r.bandwidthGBs * 1e9 / (2.0 * L::Q * sizeof(Real)) / 1e6;
+  // The forced kernel also reads three force values per cell.
+  r.boundMlups = r.bandwidthGBs * 1e9 / ((2.0 * L::Q + (o.forced ? 3 : 0)) * sizeof(Real)) / 1e6;
 }
 
 }  // namespace

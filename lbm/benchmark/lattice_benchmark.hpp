@@ -17,6 +17,7 @@ struct BenchmarkOptions {
   int blockSize = 64;
   int steps = 0;        // 0: batches of about 0.25 s
   int rounds = 8;       // alternating kernel batches and bandwidth sweeps
+  bool forced = false;  // a uniform body force on every cell (the forced kernel)
 };
 
 struct BenchmarkResult {

@@ -226,6 +226,13 @@ __attribute__((flatten)) void updatePlane(Block<Real>& b, const BlockShape& s, c
   BoundaryView<Real> bv(b, cells);
   const Real* ls = LES && !b.lesScale.empty() ? b.lesScale.data() : nullptr;  // wall-damped LES
 
+  // The forced kernel prefetches every stream two lines ahead: its chunk is
+  // about 130 instructions longer (Guo term, three force loads), so fewer
+  // chunks' loads are in flight and the hardware prefetcher alone left it
+  // 18 % slower than the unforced one on 32^3 blocks (`velarium bench
+  // --forced`; with the prefetch 8 %). The unforced kernel does without:
+  // on 64^3 blocks the prefetches cost it 6-8 %.
+  [[maybe_unused]] constexpr int kForcedPrefetch = 2 * W;
   const int chunks = n / W;
   for (int y = 1; y <= n; ++y) {
     const std::ptrdiff_t row = s.index(1, y, z);
@@ -238,9 +245,15 @@ __attribute__((flatten)) void updatePlane(Block<Real>& b, const BlockShape& s, c
         Real f[Q][W];
         staticFor<Q>([&]<int i>() {
           const Real* __restrict src = Odd ? pops[L::opposite[i]] + base - linkOffset<L>(s, i) : pops[i] + base;
+          if constexpr (Forced) __builtin_prefetch(src + kForcedPrefetch, 1, 3);
 #pragma GCC ivdep
           for (int w = 0; w < W; ++w) f[i][w] = src[w];
         });
+        if constexpr (Forced) {
+          __builtin_prefetch(fx + base + kForcedPrefetch, 0, 3);
+          __builtin_prefetch(fy + base + kForcedPrefetch, 0, 3);
+          __builtin_prefetch(fz + base + kForcedPrefetch, 0, 3);
+        }
         if (hookedChunk) {
           // Through a copy: f's address must not escape, or the compiler
           // keeps f in memory for every chunk (the bulk kernel ran at half speed).
