@@ -54,6 +54,7 @@ void addBenchCommand(CLI::App& cli, int& exitCode) {
     o.collision.recursive = args->collision == "recursive_regularized";
     o.collision.les = args->les;
     o.collision.tau = 0.6;
+    if (args->windTunnel && o.forced) throw CLI::ValidationError("--forced", "not with --wind-tunnel");
     if (args->windTunnel) {
       lbm::WindTunnelBenchmarkOptions w;
       w.lattice = o.lattice;

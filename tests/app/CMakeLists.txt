@@ -79,6 +79,14 @@ set_tests_properties(app.bench_wind_tunnel_runs PROPERTIES ENVIRONMENT "${_env}"
 add_test(NAME app.bench_wind_tunnel_without
          COMMAND sh -c "\"$0\" bench --wind-tunnel --cells 32 --block 16 --steps 8 --json --without obstacles,sponge,turbulence | jq -e '.obstacle_links == 0 and .sponge_cells == 0 and .tunnel_ns_per_cell > 0'" $<TARGET_FILE:velarium>)
 set_tests_properties(app.bench_wind_tunnel_without PROPERTIES ENVIRONMENT "${_env}" LABELS "mpi1;contract" TIMEOUT 120)
+# --forced: the forced kernel, its bound counting the three force reads
+# per cell (2 Q + 3 values instead of 2 Q).
+add_test(NAME app.bench_forced
+         COMMAND sh -c "\"$0\" bench --forced --cells 32 --block 16 --steps 8 --json | jq -e '.forced == true and .mlups > 0 and ((.bound_mlups * 41 * 8 / 1000 - .bandwidth_gbs) | fabs) < 0.01 * .bandwidth_gbs'" $<TARGET_FILE:velarium>)
+set_tests_properties(app.bench_forced PROPERTIES ENVIRONMENT "${_env}" LABELS "mpi1;contract" TIMEOUT 120)
+add_test(NAME app.bench_forced_not_wind_tunnel COMMAND velarium bench --steps 4 --wind-tunnel --forced)
+set_tests_properties(app.bench_forced_not_wind_tunnel PROPERTIES ENVIRONMENT "${_env}" LABELS "mpi1;contract" TIMEOUT 60
+                     PASS_REGULAR_EXPRESSION "not with --wind-tunnel")
 add_test(NAME app.bench_without_needs_wind_tunnel COMMAND velarium bench --steps 4 --without sponge)
 set_tests_properties(app.bench_without_needs_wind_tunnel PROPERTIES ENVIRONMENT "${_env}" LABELS "mpi1;contract" TIMEOUT 60
                      PASS_REGULAR_EXPRESSION "only with --wind-tunnel")
