@@ -116,6 +116,8 @@ class Forcing {
   void measureSlip(bool on) { measureSlip_ = on; }
   // Rows of touched cells whose moments the last apply() took from the hook.
   long momentsTaken() const { return momentsTaken_; }
+  // The stencils (their layout shows whether a move kept the cells).
+  const Stencils& stencils() const { return stencils_; }
   // The stencils are kept while the markers stay put; call this after
   // rewriting cell types in place (moving obstacles), before the next apply.
   void cellTypesChanged() { stencils_.invalidate(); }

@@ -15,23 +15,57 @@
 
 namespace velarium::ibm::detail {
 
-// Density and momentum j = sum c f + F/2 of one cell, its populations read as
-// the next step will read them (as Fluid::macroscopic does).
-// `force`, if given, replaces the block's force entries of the cell (equal to them).
+// The populations of cell (x, y, z) of a block that its next read takes from
+// outside the block's interior (source x - c_i there; the ghost layer, final
+// only after the step's exchange). Every path sums a cell's populations in
+// one order that depends on the cell alone: these last, each part in index
+// order, so a cell's moments do not depend on the row it sits in (a
+// layout with a margin gives the same bits as one without).
+template <class L>
+std::uint32_t cellGhostMask(const lbm::BlockShape& shape, int x, int y, int z) {
+  const int n = shape.n;
+  auto outside = [n](int v) { return v < 1 || v > n; };
+  std::uint32_t m = 0;
+  for (int i = 0; i < L::Q; ++i)
+    if (outside(x - L::c[i][0]) || outside(y - L::c[i][1]) || outside(z - L::c[i][2])) m |= 1u << i;
+  return m;
+}
+template <class L>
+std::uint32_t cellGhostMask(const lbm::BlockShape& shape, std::ptrdiff_t idx) {
+  const std::ptrdiff_t r = idx - lbm::BlockShape::kLead;
+  return cellGhostMask<L>(shape, int(r % shape.rowStride), int(r % shape.planeStride / shape.rowStride),
+                          int(r / shape.planeStride));
+}
+
+// Raw sums of one cell (rho = 1 + sum f, sum c f; no force), its populations
+// read as the next step will read them (as Fluid::macroscopic does), in the
+// cell's order (cellGhostMask).
 template <class L, class Real>
-std::array<double, 4> densityMomentum(lbm::Block<Real>& b, const lbm::BlockShape& shape, std::ptrdiff_t idx,
-                                      bool oddNext, const std::array<Real, 3>* force = nullptr) {
+std::array<double, 4> cellSums(lbm::Block<Real>& b, const lbm::BlockShape& shape, std::ptrdiff_t idx, bool oddNext) {
   lbm::BoundaryView<Real> bv(b, shape.cells);
   Real f[L::Q];
   if (oddNext) lbm::loadCell<L, Real, true>(b, shape, idx, f, bv);
   else lbm::loadCell<L, Real, false>(b, shape, idx, f, bv);
+  const std::uint32_t last = cellGhostMask<L>(shape, idx);
   double r = 1, jx = 0, jy = 0, jz = 0;
-  for (int i = 0; i < L::Q; ++i) {
-    r += f[i];
-    jx += L::c[i][0] * double(f[i]);
-    jy += L::c[i][1] * double(f[i]);
-    jz += L::c[i][2] * double(f[i]);
-  }
+  for (unsigned part = 0; part < 2; ++part)
+    for (int i = 0; i < L::Q; ++i) {
+      if (((last >> i) & 1u) != part) continue;
+      r += f[i];
+      jx += L::c[i][0] * double(f[i]);
+      jy += L::c[i][1] * double(f[i]);
+      jz += L::c[i][2] * double(f[i]);
+    }
+  return {r, jx, jy, jz};
+}
+
+// Density and momentum j = sum c f + F/2 of one cell (cellSums and the half
+// force). `force`, if given, replaces the block's force entries of the cell
+// (equal to them).
+template <class L, class Real>
+std::array<double, 4> densityMomentum(lbm::Block<Real>& b, const lbm::BlockShape& shape, std::ptrdiff_t idx,
+                                      bool oddNext, const std::array<Real, 3>* force = nullptr) {
+  auto [r, jx, jy, jz] = cellSums<L, Real>(b, shape, idx, oddNext);
   if (force) {
     jx += 0.5 * double((*force)[0]);
     jy += 0.5 * double((*force)[1]);

@@ -20,6 +20,8 @@ Stencils::Stencils(const lbm::Domain& domain, Kernel kernel)
   for (std::size_t i = 0; i < local.size(); ++i) localOf_[local[i]] = int(i);
   mark_.resize(local.size());
   rowBase_.resize(local.size());
+  rowSpan_.resize(local.size());
+  kernelCell_.resize(local.size());
   // A periodic axis shorter than the support would fold one support onto
   // itself and count a cell twice.
   const auto n = domain.cells();
@@ -27,6 +29,76 @@ Stencils::Stencils(const lbm::Domain& domain, Kernel kernel)
     if (domain.spec().periodic[a] && n[a] < 4)
       throw std::invalid_argument("immersed boundary: periodic axis of " + std::to_string(n[a]) +
                                   " cells is narrower than the 4-cell stencil");
+}
+
+void Stencils::boxOf(const std::array<long, 3>& i0, Box& box) const {
+  const int n = shape_.n;
+  const auto N = domain_.cells();
+  const auto& periodic = domain_.spec().periodic;
+  // Per axis and lane: block coordinate and local coordinate of the cell
+  // (block -1 outside a non-periodic face). Lanes step from the first valid
+  // one, divisions only there and at a block face or wrap (per-lane
+  // divisions were most of the build's marker loop).
+  for (int a = 0; a < 3; ++a) {
+    long c = i0[a];
+    if (periodic[a]) {
+      if (c < 0 && c >= -N[a]) c += N[a];
+      else if (c >= N[a] && c < 2 * N[a]) c -= N[a];
+      else if (c < 0 || c >= N[a]) c = ((c % N[a]) + N[a]) % N[a];
+    }
+    int b = -1, l = 0;
+    for (int j = 0; j < 4; ++j, ++c) {
+      if (periodic[a] && c == N[a]) c = 0;
+      if (c < 0 || c >= N[a]) {
+        box.bc[a][j] = -1;
+        box.lc[a][j] = 0;
+        continue;
+      }
+      if (b < 0 || c == 0 || l == n) {
+        b = int(c / n);
+        l = int(c - long(b) * n) + 1;
+      } else {
+        ++l;
+      }
+      box.bc[a][j] = b;
+      box.lc[a][j] = l;
+    }
+  }
+}
+
+bool Stencils::fastRows(const Box& box, const std::vector<const std::uint8_t*>& types, std::array<int, 16>& rowBlock,
+                        std::array<std::ptrdiff_t, 16>& rowCell) const {
+  // Fast: every x row of the box (P x P rows, each 4 cells wide, narrow
+  // kernels padded in x only) contiguous inside one local block's interior
+  // (the rows may lie in different blocks: the compact row offsets do not
+  // care), kernel cells fluid.
+  const int P = points_;
+  const auto& bc = box.bc;
+  const auto& lc = box.lc;
+  if (bc[0][0] < 0) return false;
+  for (int j = 1; j < 4; ++j)
+    if (bc[0][j] != bc[0][0] || lc[0][j] != lc[0][0] + j) return false;
+  for (int a = 1; a < 3; ++a)
+    for (int j = 0; j < P; ++j)
+      if (bc[a][j] < 0) return false;
+  std::array<int, 3> lastB{-1, -1, -1};
+  int lastLb = -1;
+  for (int jz = 0; jz < P; ++jz)
+    for (int jy = 0; jy < P; ++jy) {
+      const std::array<int, 3> b{bc[0][0], bc[1][jy], bc[2][jz]};
+      if (b != lastB) {
+        const auto id = domain_.neighbor(b, {0, 0, 0});
+        lastB = b;
+        lastLb = id && domain_.block(*id).rank == rank_ ? localOf_[*id] : -1;
+      }
+      if (lastLb < 0) return false;
+      const std::ptrdiff_t r = shape_.index(lc[0][0], lc[1][jy], lc[2][jz]);
+      rowBlock[jy + 4 * jz] = lastLb;
+      rowCell[jy + 4 * jz] = r;
+      for (int jx = 0; jx < P; ++jx)
+        if (lbm::CellType(types[lastLb][r + jx]) != lbm::CellType::Fluid) return false;
+    }
+  return true;
 }
 
 bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std::vector<const std::uint8_t*>& types,
@@ -59,9 +131,12 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
     }
   // 0: nothing moved; 1: markers moved within their boxes (a membrane moves
   // a fraction of a cell per step): new weights, same cells and layout;
-  // 2: full rebuild. The same on every rank (ranks must agree on collectives).
+  // 2: as 1, and some markers moved into new boxes the layout holds (their
+  // rows restencilled); 3: full rebuild. The same on every rank (ranks must
+  // agree on collectives).
   mode = 0;
-  if (!built_ || types != lastTypes_ || i0_ != lastI0_) mode = 2;
+  if (!built_ || types != lastTypes_) mode = 3;
+  else if (i0_ != lastI0_) mode = i0_.size() == lastI0_.size() && canRestencil(types) ? 2 : 3;
   else if (points != lastPoints_) mode = 1;
   if (ranks > 1) MPI_Allreduce(MPI_IN_PLACE, &mode, 1, MPI_INT, MPI_MAX, domain_.comm());
   if (mode == 0) return false;
@@ -71,7 +146,12 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
       for (int j = 0; j < 4; ++j)
         m.phi[4 * a + j] = j < P ? kernel_(points[p][a] - 0.5 - double(i0_[p][a] + j)) : 0.0;
   };
-  if (mode == 1) {
+  if (mode <= 2) {
+    if (mode == 2) {
+      for (const auto& r : restencil_) markers_[std::size_t(r.marker)].row = r.row;
+      spreadPlan_.layout = 0;  // its items follow the markers' rows
+      lastI0_ = i0_;
+    }
     for (std::size_t p = 0; p < np; ++p) {
       weights(p);
       const Marker& m = markers_[p];
@@ -84,6 +164,8 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
     return true;
   }
 
+  // Markers crossing into other cells: from now on layouts keep room for it.
+  if (built_ && types == lastTypes_ && i0_.size() == lastI0_.size()) margin_ = true;
   if (beforeNewLayout) beforeNewLayout();
   markers_.assign(np, Marker{});
   hasLocal_.assign(np, 0);
@@ -110,72 +192,13 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
     Marker& m = markers_[p];
     const std::array<long, 3>& i0 = i0_[p];
     weights(p);
-    // Per axis and lane: block coordinate and local coordinate of the cell
-    // (block -1 outside a non-periodic face).
-    // Lanes step from the first valid one, divisions only there and at a
-    // block face or wrap (per-lane divisions were most of this loop's time).
-    std::array<std::array<int, 4>, 3> bc, lc;
-    for (int a = 0; a < 3; ++a) {
-      long c = i0[a];
-      if (periodic[a]) {
-        if (c < 0 && c >= -N[a]) c += N[a];
-        else if (c >= N[a] && c < 2 * N[a]) c -= N[a];
-        else if (c < 0 || c >= N[a]) c = ((c % N[a]) + N[a]) % N[a];
-      }
-      int b = -1, l = 0;
-      for (int j = 0; j < 4; ++j, ++c) {
-        if (periodic[a] && c == N[a]) c = 0;
-        if (c < 0 || c >= N[a]) {
-          bc[a][j] = -1;
-          lc[a][j] = 0;
-          continue;
-        }
-        if (b < 0 || c == 0 || l == n) {
-          b = int(c / n);
-          l = int(c - long(b) * n) + 1;
-        } else {
-          ++l;
-        }
-        bc[a][j] = b;
-        lc[a][j] = l;
-      }
-    }
-    // Fast candidate: every x row of the box (P x P rows, each 4 cells wide,
-    // narrow kernels padded in x only) contiguous inside one local block's
-    // interior (the rows may lie in different blocks: the compact row
-    // offsets do not care), kernel cells fluid.
-    bool fast = bc[0][0] >= 0;
-    for (int j = 1; j < 4 && fast; ++j)
-      if (bc[0][j] != bc[0][0] || lc[0][j] != lc[0][0] + j) fast = false;
-    for (int a = 1; a < 3 && fast; ++a)
-      for (int j = 0; j < P; ++j)
-        if (bc[a][j] < 0) fast = false;
+    Box box;
+    boxOf(i0, box);
     std::array<int, 16> rowBlock;
     std::array<std::ptrdiff_t, 16> rowCell;
-    std::array<int, 3> lastB{-1, -1, -1};
-    int lastLb = -1;
-    for (int jz = 0; jz < P && fast; ++jz)
-      for (int jy = 0; jy < P && fast; ++jy) {
-        const std::array<int, 3> b{bc[0][0], bc[1][jy], bc[2][jz]};
-        if (b != lastB) {
-          const auto id = domain_.neighbor(b, {0, 0, 0});
-          lastB = b;
-          lastLb = id && domain_.block(*id).rank == rank_ ? localOf_[*id] : -1;
-        }
-        if (lastLb < 0) {
-          fast = false;
-          break;
-        }
-        const int lb = lastLb;
-        const std::ptrdiff_t r = shape_.index(lc[0][0], lc[1][jy], lc[2][jz]);
-        rowBlock[jy + 4 * jz] = lb;
-        rowCell[jy + 4 * jz] = r;
-        for (int jx = 0; jx < P; ++jx)
-          if (lbm::CellType(types[lb][r + jx]) != lbm::CellType::Fluid) {
-            fast = false;
-            break;
-          }
-      }
+    const bool fast = fastRows(box, types, rowBlock, rowCell);
+    const auto& bc = box.bc;
+    const auto& lc = box.lc;
     if (fast) {
       fastBlock_.resize(std::size_t(fastRows_) + 16);
       fastBase_.resize(std::size_t(fastRows_) + 16);
@@ -195,6 +218,38 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
             else if (!r[jx]) r[jx] = 2;
         }
       fastRows_ += 16;
+      if (margin_) {
+        // The box grown by one cell per side: its local fluid cells become
+        // kernel cells of the layout (zero weights until a marker moves in).
+        std::array<std::array<int, 6>, 3> mb, ml;
+        for (int a = 0; a < 3; ++a)
+          for (int j = 0; j < 6; ++j) {
+            long c = i0[a] - 1 + j;
+            if (periodic[a]) c = ((c % N[a]) + N[a]) % N[a];
+            if (c < 0 || c >= N[a]) {
+              mb[a][j] = -1;
+              continue;
+            }
+            mb[a][j] = int(c / n);
+            ml[a][j] = int(c - long(mb[a][j]) * n) + 1;
+          }
+        std::array<int, 3> lastB{-1, -1, -1};
+        int lastLb = -1;
+        for (int jz = 0; jz < 6; ++jz)
+          for (int jy = 0; jy < 6; ++jy)
+            for (int jx = 0; jx < 6; ++jx) {
+              if (mb[0][jx] < 0 || mb[1][jy] < 0 || mb[2][jz] < 0) continue;
+              const std::array<int, 3> b{mb[0][jx], mb[1][jy], mb[2][jz]};
+              if (b != lastB) {
+                const auto id = domain_.neighbor(b, {0, 0, 0});
+                lastB = b;
+                lastLb = id && domain_.block(*id).rank == rank_ ? localOf_[*id] : -1;
+              }
+              if (lastLb < 0) continue;
+              const auto idx = shape_.index(ml[0][jx], ml[1][jy], ml[2][jz]);
+              if (lbm::CellType(types[lastLb][idx]) == lbm::CellType::Fluid) marks(lastLb)[idx] = 1;
+            }
+      }
       continue;
     }
     // General: slot by slot.
@@ -260,9 +315,13 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
   const int rows = (n + 2) * (n + 2);
   for (std::size_t b = 0; b < touched.size(); ++b) {
     planeFirst_[b].clear();
+    rowSpan_[b].clear();
+    kernelCell_[b].clear();
     if (!touched[b]) continue;
     auto& base = rowBase_[b];
     base.assign(rows, 0);
+    rowSpan_[b].assign(rows, {-1, -1});
+    kernelCell_[b].assign(shape_.cells, 0);
     std::uint8_t* mk = mark_[b].data();
     auto& planeFirst = planeFirst_[b];
     planeFirst.assign(n + 2, 0);
@@ -288,9 +347,13 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
           }
         if (lo < 0) continue;
         base[z * (n + 2) + y] = next - int(r0 + lo);
+        rowSpan_[b][std::size_t(z * (n + 2) + y)] = {lo, hi};
         const int first = int(cells_.size());
         for (int x = lo; x <= hi; ++x) {
-          if (mk[r0 + x] == 1) cells_.push_back({int(b), r0 + x, next + (x - lo)});
+          if (mk[r0 + x] == 1) {
+            cells_.push_back({int(b), r0 + x, next + (x - lo)});
+            kernelCell_[b][std::size_t(r0 + x)] = 1;
+          }
           mk[r0 + x] = 0;
         }
         // Interior row: cells lo..hi and their neighbours (x lo-1..hi+1 of
@@ -345,6 +408,57 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
   lastTypes_ = types;
   lastI0_ = i0_;
   built_ = true;
+  return true;
+}
+
+bool Stencils::touchesRank(const Box& box) const {
+  std::array<int, 3> lastB{-1, -1, -1};
+  for (int jz = 0; jz < 4; ++jz)
+    for (int jy = 0; jy < 4; ++jy)
+      for (int jx = 0; jx < 4; ++jx) {
+        const std::array<int, 3> b{box.bc[0][jx], box.bc[1][jy], box.bc[2][jz]};
+        if (b[0] < 0 || b[1] < 0 || b[2] < 0 || b == lastB) continue;
+        lastB = b;
+        const auto id = domain_.neighbor(b, {0, 0, 0});
+        if (id && domain_.block(*id).rank == rank_) return true;
+      }
+  return false;
+}
+
+bool Stencils::canRestencil(const std::vector<const std::uint8_t*>& types) {
+  restencil_.clear();
+  const int P = points_;
+  const int n = shape_.n;
+  const double inv = 1.0 / shape_.rowStride, half = 0.5 * inv;
+  for (std::size_t p = 0; p < markers_.size(); ++p) {
+    if (i0_[p] == lastI0_[p]) continue;
+    const Marker& m = markers_[p];
+    Box box;
+    boxOf(i0_[p], box);
+    if (m.general >= 0) {
+      // No fluid of this rank in the old box: fine if none in the new one.
+      if (m.split >= 0 || hasLocal_[p] || touchesRank(box)) return false;
+      continue;
+    }
+    std::array<int, 16> rowBlock;
+    std::array<std::ptrdiff_t, 16> rowCell;
+    if (m.owner != rank_ || !fastRows(box, types, rowBlock, rowCell)) return false;
+    Restencil r{int(p), {}};
+    for (int jz = 0; jz < P; ++jz)
+      for (int jy = 0; jy < P; ++jy) {
+        const int k = jy + 4 * jz;
+        const int lb = rowBlock[k];
+        if (rowSpan_[lb].empty()) return false;
+        const int x = box.lc[0][0];
+        const auto span = rowSpan_[lb][std::size_t(box.lc[2][jz] * (n + 2) + box.lc[1][jy])];
+        if (span[0] < 0 || x < span[0] || x + 3 > span[1]) return false;
+        for (int jx = 0; jx < P; ++jx)
+          if (!kernelCell_[lb][std::size_t(rowCell[k] + jx)]) return false;
+        const std::ptrdiff_t row = std::ptrdiff_t(double(rowCell[k] - lbm::BlockShape::kLead) * inv + half);
+        r.row[k] = rowBase_[lb][row] + int(rowCell[k]);
+      }
+    restencil_.push_back(r);
+  }
   return true;
 }
 

@@ -198,6 +198,27 @@ class Stencils {
     std::vector<std::vector<Item>> items;
   };
   void planSpread(int threads);
+
+  // Block and local coordinates of a box's 4 lanes per axis (block -1
+  // outside a non-periodic face).
+  struct Box {
+    std::array<std::array<int, 4>, 3> bc, lc;
+  };
+  void boxOf(const std::array<long, 3>& i0, Box& box) const;
+  // Whether the box is a fast stencil here (its rows' local blocks and cells).
+  bool fastRows(const Box& box, const std::vector<const std::uint8_t*>& types, std::array<int, 16>& rowBlock,
+                std::array<std::ptrdiff_t, 16>& rowCell) const;
+  // Markers that moved into other boxes keep the layout if every new box is
+  // a fast one whose rows and kernel cells the layout already holds (its
+  // margin, see margin_): their new compact rows go to restencil_, applied
+  // once every rank agrees. False: a full rebuild is needed.
+  bool canRestencil(const std::vector<const std::uint8_t*>& types);
+  bool touchesRank(const Box& box) const;
+  struct Restencil {
+    int marker;
+    std::array<int, 16> row;
+  };
+  std::vector<Restencil> restencil_;
   template <bool AllRows>
   void spreadFast(const Marker& m, std::uint32_t rows, const std::array<double, 3>& dF, double scale);
   // A general marker's slots with compact index in [lo, hi).
@@ -225,6 +246,14 @@ class Stencils {
   std::vector<int> gBlock_;
   std::vector<std::ptrdiff_t> gCell_;
   std::vector<std::vector<int>> rowBase_;
+  // Per touched block: each x row's span of the layout (first, last cell;
+  // -1 none) and whether a cell is a kernel cell (in cells()).
+  std::vector<std::vector<std::array<int, 2>>> rowSpan_;
+  std::vector<std::vector<std::uint8_t>> kernelCell_;
+  // Once markers have crossed into other cells, every full layout holds a
+  // margin of one cell around each fast box (about 1.5x the cells of a
+  // sheet), so the next crossings only restencil the markers that crossed.
+  bool margin_ = false;
   std::vector<int> split_;
   std::vector<Cell> cells_;
   std::vector<Row> rows_;

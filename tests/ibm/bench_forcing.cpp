@@ -172,8 +172,9 @@ TEST(Bench, ForcingAgainstFluidStep) {
     return;
   }
   double bestUnforced = 1e9;
-  double best = 1e9, bestHooked = 1e9, bestInHook = 1e9, bestIb = 1e9, bestIbPlain = 1e9, bestIb2 = 1e9, bestMoving = 1e9,
-         bestCrossing = 1e9, bestIbSlip = 1e9;
+  double best = 1e9, bestHooked = 1e9, bestInHook = 1e9, bestIb = 1e9, bestIbPlain = 1e9, bestMoving = 1e9,
+         bestCrossing = 1e9, bestIbSlip = 1e9, bestMovingMargin = 1e9, bestLeaving = 1e9, bestFresh = 1e9,
+         bestFresh2 = 1e9;  // rebuilt: 1x and 4x the markers
   // No body force here, so withdrawing the last IB force replaces the
   // clearForces() sweep (ibm/forcing.hpp).
   // deferred: the write-back waits for the next (hooked) step.
@@ -190,19 +191,25 @@ TEST(Bench, ForcingAgainstFluidStep) {
     (hooked ? bestHooked : best) = std::min(hooked ? bestHooked : best, seconds() - t0);
     if (hooked) bestInHook = std::min(bestInHook, inHook);
   };
+  // Full rebuilds (binning, layout): a second forcing alternating between
+  // the two marker sets, its force withdrawn again at once.
+  ibm::Forcing<L, double> rebuilt(domain, {*kernel, 3});
+  rebuilt.measureSlip(false);
+  auto timeRebuilt = [&](ibm::Markers& m, double& bestTime) {
+    const double t0 = seconds();
+    rebuilt.apply(fluid, m);
+    bestTime = std::min(bestTime, seconds() - t0);
+    rebuilt.withdraw(fluid);
+  };
   // Every IB timing follows the step it would follow in a run: a step with
   // the forcing's hooks (their cost is the larger of the time in them and
   // the hooked step's time over the plain one's), except "plain", which
   // follows a plain step (no moments taken) and writes back at once.
+  // First a body that never crosses a cell: the layout holds its kernel
+  // cells only.
   for (int r = 0; r < reps; ++r) {
-    // Markers entering new cells: the stencils are rebuilt (the moments the
-    // step took were for the old cells, and are not used).
-    for (auto& x : markers.position) x[0] += (r % 2 ? -0.5 : 0.5);
-    hookedStep();
-    timeIb(markers, bestCrossing, true);
     // A membrane moves every step, mostly a fraction of a cell: markers
-    // shifted within their kernel boxes get new weights only (timed right
-    // after a build for these markers, not after the 4x set's).
+    // shifted within their kernel boxes get new weights only.
     for (auto& x : markers.position) x[0] += (r % 2 ? -1e-7 : 1e-7);
     timeStep(true);
     timeIb(markers, bestMoving, true);
@@ -215,7 +222,6 @@ TEST(Bench, ForcingAgainstFluidStep) {
     forcing.flush(fluid);           // the plain step needs the force arrays written
     timeStep(false);
     timeIb(markers, bestIbPlain, false);  // fixed, after a plain step
-    timeIb(twice, bestIb2, false);        // 4x the markers, rebuilt
     // The same fluid with no force arrays (a wind case without the IB):
     // the forced kernel on the blocks the IB touches is the IB's cost too.
     // Two steps, so that the rounds' step count stays odd (every timing
@@ -228,6 +234,31 @@ TEST(Bench, ForcingAgainstFluidStep) {
       bestUnforced = std::min(bestUnforced, seconds() - t0);
       for (std::size_t b = 0; b < keep.size(); ++b) std::swap(keep[b], fluid.blocks()[b].force);
     }
+    timeRebuilt(markers, bestFresh);
+    timeRebuilt(twice, bestFresh2);
+  }
+  // Then markers crossing cells (a fluttering sheet): the first crossing
+  // rebuilds with a one-cell margin around every box, later crossings
+  // within it restencil only the markers that crossed.
+  for (int r = 0; r < reps; ++r) {
+    for (auto& x : markers.position) x[0] += (r % 2 ? -0.5 : 0.5);
+    timeStep(true);
+    const auto before = forcing.stencils().layout();
+    timeIb(markers, bestCrossing, true);
+    if (r > 0) {
+      EXPECT_EQ(before, forcing.stencils().layout()) << "crossing within the margin keeps the layout";
+    }
+    for (auto& x : markers.position) x[0] += (r % 2 ? -1e-7 : 1e-7);
+    timeStep(true);
+    timeIb(markers, bestMovingMargin, true);
+    // Three cells away and back: beyond the margin, a full rebuild each.
+    for (int k = 0; k < 2; ++k) {
+      for (auto& x : markers.position) x[0] += (k == 0 ? 3.0 : -3.0);
+      timeStep(true);
+      const auto before = forcing.stencils().layout();
+      timeIb(markers, bestLeaving, true);
+      EXPECT_NE(before, forcing.stencils().layout()) << "leaving the margin rebuilds";
+    }
   }
   // What the hook adds to the step: the larger of the time in its calls and
   // the difference of the best step times, against the faster step.
@@ -239,14 +270,19 @@ TEST(Bench, ForcingAgainstFluidStep) {
   if (rank == 0)
     std::printf("%ld cells, %d markers, %s: fluid step %.2f ms, with the forcing's hooks %.2f ms (in the hooks %.2f ms; "
                 "the IB share below is against the faster step); "
-                "IB (3 iterations, hooks included) fixed %.2f ms = %.1f %%, moving within cells %.2f ms = %.1f %%, "
-                "entering new cells %.2f ms = %.1f %%; fixed with the slip measured %.2f ms = %.1f %%; "
+                "IB (3 iterations, hooks included) fixed %.2f ms = %.1f %%, moving within cells %.2f ms = %.1f %%; "
+                "fixed with the slip measured %.2f ms = %.1f %%; "
                 "fixed after a plain step (no hooks) %.2f ms = %.1f %%; "
-                "%d markers rebuilt %.2f ms (x%.2f for x4 markers)\n",
+                "crossing cells (restencil) %.2f ms = %.1f %%, moving within cells after crossing (margin layout) "
+                "%.2f ms = %.1f %%, leaving the margin (full rebuild) %.2f ms = %.1f %%; "
+                "rebuilt %.2f ms, %d markers %.2f ms (x%.2f for x4 markers)\n",
                 domain.allocatedCells(), markers.size(), ibm::toString(*kernel), 1e3 * plainStep, 1e3 * bestHooked,
                 1e3 * bestInHook, 1e3 * (bestIb + hook), 100 * (bestIb + hook) / best, 1e3 * (bestMoving + hook),
-                100 * (bestMoving + hook) / best, 1e3 * (bestCrossing + hook), 100 * (bestCrossing + hook) / best,
-                1e3 * (bestIbSlip + hook), 100 * (bestIbSlip + hook) / best, 1e3 * bestIbPlain, 100 * bestIbPlain / best, twice.size(), 1e3 * bestIb2, bestIb2 / bestCrossing);
+                100 * (bestMoving + hook) / best, 1e3 * (bestIbSlip + hook), 100 * (bestIbSlip + hook) / best,
+                1e3 * bestIbPlain, 100 * bestIbPlain / best, 1e3 * (bestCrossing + hook),
+                100 * (bestCrossing + hook) / best, 1e3 * (bestMovingMargin + hook),
+                100 * (bestMovingMargin + hook) / best, 1e3 * (bestLeaving + hook), 100 * (bestLeaving + hook) / best,
+                1e3 * bestFresh, twice.size(), 1e3 * bestFresh2, bestFresh2 / bestFresh);
   // Against a fluid step with no force arrays: the forced kernel on the
   // touched blocks counted as IB cost as well.
   const double forcedKernel = std::max(0.0, plainStep - bestUnforced);
@@ -260,5 +296,5 @@ TEST(Bench, ForcingAgainstFluidStep) {
   // Issue 5 asks at most 10 % of a fluid step; reported, not asserted: the
   // measured ratio is above it (see ibm/README). Binning must stay linear:
   // 4x the markers within 6x the time (the larger set also leaves cache).
-  EXPECT_LT(bestIb2 / bestCrossing, 6.0);
+  EXPECT_LT(bestFresh2 / bestFresh, 6.0);
 }

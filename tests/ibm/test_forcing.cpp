@@ -232,6 +232,52 @@ TEST(Forcing, SmallMoveEqualsFreshBuild) {
   EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])));
 }
 
+// Markers crossing into other cells: the first crossing rebuilds the layout
+// with a margin of one cell around every box, later ones only restencil the
+// markers that crossed (the layout stays on one rank, where nothing splits).
+// Each step equals a forcing built afresh at the new place, bitwise (the sums
+// do not depend on the layout), on 1 and 2 ranks; Roma 3 has padded strips.
+TEST(Forcing, CrossingMarkersEqualFreshBuild) {
+  for (auto k : {ibm::KernelType::Peskin4, ibm::KernelType::Roma3})
+    for (MPI_Comm comm : {MPI_COMM_WORLD, MPI_COMM_SELF}) {
+      lbm::Domain domain(kSpec, comm);
+      // One fluid (a new one has new cell-type arrays, which rebuilds),
+      // the same state for both forcings.
+      lbm::Fluid<L, double> fluid(domain, {}, channel());
+      auto force = [&](ibm::Forcing<L, double>& forcing, ibm::Markers& markers) {
+        initFlow(fluid);
+        fluid.clearForces();
+        forcing.apply(fluid, markers);
+        return markers.force;
+      };
+      // A plate normal to x inside the blocks at x 8..15, across the y face.
+      ibm::Surface s;
+      s.nodes = {{11.4, 5.2, 9.6}, {11.4, 10.7, 9.6}, {11.4, 10.7, 12.1}, {11.4, 5.2, 12.1}};
+      s.quads = {{0, 1, 2, 3}};
+      s.velocities.assign(4, {0.004, 0.001, 0});
+      ibm::Markers markers(s, 0.7);
+      ibm::Forcing<L, double> reused(domain, {k, 3});
+      force(reused, markers);
+      std::vector<std::uint64_t> layouts;
+      for (int move = 0; move < 4; ++move) {
+        const double sign = move < 2 ? 1 : -1;  // there and back, as a fluttering sheet
+        for (auto& x : markers.position) x = {x[0] + sign * 0.6, x[1] + sign * 0.45, x[2] - sign * 0.35};
+        ibm::Forcing<L, double> fresh(domain, {k, 3});
+        const auto a = force(reused, markers);
+        const auto b = force(fresh, markers);
+        layouts.push_back(reused.stencils().layout());
+        ASSERT_EQ(a.size(), b.size());
+        EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])))
+            << ibm::toString(k) << ", move " << move;
+      }
+      // Move 0 crossed first (full rebuild, margin from then on); the later
+      // moves cross again but stay within one cell of it.
+      if (comm == MPI_COMM_SELF) {
+        for (int move = 1; move < 4; ++move) EXPECT_EQ(layouts[0], layouts[std::size_t(move)]) << ibm::toString(k);
+      }
+    }
+}
+
 // withdraw() restores the force arrays exactly, so with a constant body
 // force "withdraw, apply" equals "clear, add the body force, apply" bitwise,
 // and so does reapply() (the two fused) with markers at rest, moving within
