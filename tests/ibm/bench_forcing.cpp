@@ -234,6 +234,8 @@ TEST(Bench, ForcingAgainstFluidStep) {
       bestUnforced = std::min(bestUnforced, seconds() - t0);
       for (std::size_t b = 0; b < keep.size(); ++b) std::swap(keep[b], fluid.blocks()[b].force);
     }
+  }
+  for (int r = 0; r < reps; ++r) {
     timeRebuilt(markers, bestFresh);
     timeRebuilt(twice, bestFresh2);
   }
