@@ -258,6 +258,14 @@ TEST(Forcing, CrossingMarkersEqualFreshBuild) {
       ibm::Markers markers(s, 0.7);
       ibm::Forcing<L, double> reused(domain, {k, 3});
       force(reused, markers);
+      // reapply() (withdraw and apply fused, the coupled runs' path) on a
+      // fluid of its own whose force arrays keep its last force.
+      lbm::Fluid<L, double> fluidFused(domain, {}, channel());
+      ibm::Forcing<L, double> fused(domain, {k, 3});
+      ibm::Markers markersFused(s, 0.7);
+      initFlow(fluidFused);
+      fluidFused.clearForces();
+      fused.apply(fluidFused, markersFused);
       std::vector<std::uint64_t> layouts;
       for (int move = 0; move < 4; ++move) {
         const double sign = move < 2 ? 1 : -1;  // there and back, as a fluttering sheet
@@ -265,6 +273,11 @@ TEST(Forcing, CrossingMarkersEqualFreshBuild) {
         ibm::Forcing<L, double> fresh(domain, {k, 3});
         const auto a = force(reused, markers);
         const auto b = force(fresh, markers);
+        markersFused.position = markers.position;
+        initFlow(fluidFused);
+        fused.reapply(fluidFused, markersFused);
+        EXPECT_EQ(0, std::memcmp(markersFused.force.data(), b.data(), b.size() * sizeof(b[0])))
+            << ibm::toString(k) << ", reapply, move " << move;
         layouts.push_back(reused.stencils().layout());
         ASSERT_EQ(a.size(), b.size());
         EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])))
