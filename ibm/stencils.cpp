@@ -132,11 +132,14 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
   // 0: nothing moved; 1: markers moved within their boxes (a membrane moves
   // a fraction of a cell per step): new weights, same cells and layout;
   // 2: as 1, and some markers moved into new boxes the layout holds (their
-  // rows restencilled); 3: full rebuild. The same on every rank (ranks must
-  // agree on collectives).
+  // rows restencilled); 3: full rebuild, markers crossed beyond the layout;
+  // 4: full rebuild for another reason (first build, new cell types or
+  // markers, a crossing general or split marker: a margin would not help).
+  // The same on every rank (ranks must agree on collectives).
   mode = 0;
-  if (!built_ || types != lastTypes_) mode = 3;
-  else if (i0_ != lastI0_) mode = i0_.size() == lastI0_.size() && canRestencil(types) ? 2 : 3;
+  const bool sameMarkers = built_ && types == lastTypes_ && i0_.size() == lastI0_.size();
+  if (!sameMarkers) mode = 4;
+  else if (i0_ != lastI0_) mode = 2 + canRestencil(types);
   else if (points != lastPoints_) mode = 1;
   if (ranks > 1) MPI_Allreduce(MPI_IN_PLACE, &mode, 1, MPI_INT, MPI_MAX, domain_.comm());
   if (mode == 0) return false;
@@ -164,8 +167,9 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
     return true;
   }
 
-  // Markers crossing into other cells: from now on layouts keep room for it.
-  if (built_ && types == lastTypes_ && i0_.size() == lastI0_.size()) margin_ = true;
+  // Markers crossed beyond the layout: the new one keeps room for the next
+  // crossings; where they were general or split, it would only cost.
+  if (sameMarkers && i0_ != lastI0_) margin_ = mode == 3;
   if (beforeNewLayout) beforeNewLayout();
   markers_.assign(np, Marker{});
   hasLocal_.assign(np, 0);
@@ -425,7 +429,7 @@ bool Stencils::touchesRank(const Box& box) const {
   return false;
 }
 
-bool Stencils::canRestencil(const std::vector<const std::uint8_t*>& types) {
+int Stencils::canRestencil(const std::vector<const std::uint8_t*>& types) {
   restencil_.clear();
   const int P = points_;
   const int n = shape_.n;
@@ -437,29 +441,29 @@ bool Stencils::canRestencil(const std::vector<const std::uint8_t*>& types) {
     boxOf(i0_[p], box);
     if (m.general >= 0) {
       // No fluid of this rank in the old box: fine if none in the new one.
-      if (m.split >= 0 || hasLocal_[p] || touchesRank(box)) return false;
+      if (m.split >= 0 || hasLocal_[p] || touchesRank(box)) return 2;
       continue;
     }
     std::array<int, 16> rowBlock;
     std::array<std::ptrdiff_t, 16> rowCell;
-    if (m.owner != rank_ || !fastRows(box, types, rowBlock, rowCell)) return false;
+    if (m.owner != rank_ || !fastRows(box, types, rowBlock, rowCell)) return 2;
     Restencil r{int(p), {}};
     for (int jz = 0; jz < P; ++jz)
       for (int jy = 0; jy < P; ++jy) {
         const int k = jy + 4 * jz;
         const int lb = rowBlock[k];
-        if (rowSpan_[lb].empty()) return false;
+        if (rowSpan_[lb].empty()) return 1;
         const int x = box.lc[0][0];
         const auto span = rowSpan_[lb][std::size_t(box.lc[2][jz] * (n + 2) + box.lc[1][jy])];
-        if (span[0] < 0 || x < span[0] || x + 3 > span[1]) return false;
+        if (span[0] < 0 || x < span[0] || x + 3 > span[1]) return 1;
         for (int jx = 0; jx < P; ++jx)
-          if (!kernelCell_[lb][std::size_t(rowCell[k] + jx)]) return false;
+          if (!kernelCell_[lb][std::size_t(rowCell[k] + jx)]) return 1;
         const std::ptrdiff_t row = std::ptrdiff_t(double(rowCell[k] - lbm::BlockShape::kLead) * inv + half);
         r.row[k] = rowBase_[lb][row] + int(rowCell[k]);
       }
     restencil_.push_back(r);
   }
-  return true;
+  return 0;
 }
 
 void Stencils::planSpread(int threads) {

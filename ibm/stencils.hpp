@@ -211,8 +211,10 @@ class Stencils {
   // Markers that moved into other boxes keep the layout if every new box is
   // a fast one whose rows and kernel cells the layout already holds (its
   // margin, see margin_): their new compact rows go to restencil_, applied
-  // once every rank agrees. False: a full rebuild is needed.
-  bool canRestencil(const std::vector<const std::uint8_t*>& types);
+  // once every rank agrees. 0: they can; 1: a new box leaves the layout (a
+  // margin helps); 2: a crossing general or split marker, or one that
+  // becomes so (full rebuild, and a margin would not help).
+  int canRestencil(const std::vector<const std::uint8_t*>& types);
   bool touchesRank(const Box& box) const;
   struct Restencil {
     int marker;
