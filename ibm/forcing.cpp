@@ -117,10 +117,8 @@ void Forcing<L, Real>::loadMoments(lbm::Fluid<L, Real>& fluid, bool restored) {
         // Not taken in the step: away from the faces (no ghosts), or at a
         // block's x face. There the middle cells sum the row's y/z ghosts
         // last and the end cells their own (cellGhostMask), as on every path.
-        const std::ptrdiff_t r = row.index - lbm::BlockShape::kLead;
-        const int x0 = int(r % shape.rowStride), y = int(r % shape.planeStride / shape.rowStride);
-        const int z = int(r / shape.planeStride), nb = shape.n;
-        const std::uint32_t my = cellGhostMask<L>(shape, std::min(2, nb), y, z);
+        const int x0 = shape.coordinates(row.index)[0];
+        const std::uint32_t my = rowGhostMask<L>(shape, row);
         if (my == 0) {
           if (oddNext) rowSums<L, Real, true>(b, shape, row.index, row.length, rx, ry, rz, rr);
           else rowSums<L, Real, false>(b, shape, row.index, row.length, rx, ry, rz, rr);
@@ -132,7 +130,7 @@ void Forcing<L, Real>::loadMoments(lbm::Fluid<L, Real>& fluid, bool restored) {
           rowSums<L, Real, false, 1>(b, shape, row.index, row.length, rx, ry, rz, rr, my);
         }
         for (int x : {0, row.length - 1}) {
-          if (x0 + x != 1 && x0 + x != nb) continue;
+          if (x0 + x != 1 && x0 + x != shape.n) continue;
           auto& bw = fluid.blocks()[row.block];
           const auto [cr, cx, cy, cz] = cellSums<L, Real>(bw, shape, row.index + x, oddNext);
           rr[x] = cr;

@@ -9,6 +9,7 @@
 #include "lbm/kernel/stream_collide.hpp"
 #include "lbm/lattice.hpp"
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -32,9 +33,14 @@ std::uint32_t cellGhostMask(const lbm::BlockShape& shape, int x, int y, int z) {
 }
 template <class L>
 std::uint32_t cellGhostMask(const lbm::BlockShape& shape, std::ptrdiff_t idx) {
-  const std::ptrdiff_t r = idx - lbm::BlockShape::kLead;
-  return cellGhostMask<L>(shape, int(r % shape.rowStride), int(r % shape.planeStride / shape.rowStride),
-                          int(r / shape.planeStride));
+  const auto [x, y, z] = shape.coordinates(idx);
+  return cellGhostMask<L>(shape, x, y, z);
+}
+// That of a row's cells off the block's x faces (its y, z ghosts only).
+template <class L>
+std::uint32_t rowGhostMask(const lbm::BlockShape& shape, const Stencils::Row& row) {
+  const auto c = shape.coordinates(row.index);
+  return cellGhostMask<L>(shape, std::min(2, shape.n), c[1], c[2]);
 }
 
 // Raw sums of one cell (rho = 1 + sum f, sum c f; no force), its populations
@@ -169,16 +175,9 @@ void rowSums(const lbm::Block<Real>& b, const lbm::BlockShape& shape, std::ptrdi
 template <class L>
 std::uint32_t faceMask(const lbm::BlockShape& shape, const Stencils::Row& row) {
   if (!row.interior || row.awayFromFaces) return 0;
-  const int n = shape.n;
-  const std::ptrdiff_t r = row.index - lbm::BlockShape::kLead;
-  const int z = int(r / shape.planeStride), y = int(r % shape.planeStride / shape.rowStride);
-  const int x0 = int(r % shape.rowStride);
-  if (x0 < 2 || x0 + row.length - 1 > n - 1) return 0;
-  auto outside = [n](int v) { return v < 1 || v > n; };
-  std::uint32_t m = 0;
-  for (int i = 0; i < L::Q; ++i)
-    if (outside(y - L::c[i][1]) || outside(z - L::c[i][2])) m |= 1u << i;
-  return m;
+  const int x0 = shape.coordinates(row.index)[0];
+  if (x0 < 2 || x0 + row.length - 1 > shape.n - 1) return 0;
+  return rowGhostMask<L>(shape, row);
 }
 
 // In place: the momentum in ux, uy, uz becomes u = (j + F / 2) / rho, and

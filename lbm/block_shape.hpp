@@ -3,6 +3,7 @@
 // x is innermost (contiguous), so a row in x is one SIMD stream. Rows are
 // padded to a multiple of 8 and shifted by kLead so the first interior cell
 // (x = 1) of every row starts a 64-byte line in double.
+#include <array>
 #include <cstddef>
 #include <cstdint>
 
@@ -25,6 +26,11 @@ struct BlockShape {
   // Local coordinates run 0..n+1; 1..n is the interior.
   std::ptrdiff_t index(int x, int y, int z) const {
     return std::ptrdiff_t(z) * planeStride + std::ptrdiff_t(y) * rowStride + x + kLead;
+  }
+  // The inverse of index(): local (x, y, z) of a cell index.
+  std::array<int, 3> coordinates(std::ptrdiff_t idx) const {
+    const std::ptrdiff_t r = idx - kLead;
+    return {int(r % rowStride), int(r % planeStride / rowStride), int(r / planeStride)};
   }
   std::ptrdiff_t offset(int cx, int cy, int cz) const {
     return std::ptrdiff_t(cz) * planeStride + std::ptrdiff_t(cy) * rowStride + cx;

@@ -149,9 +149,7 @@ void Fluid<L, Real>::refreshBoundaries() {
   if (!geometry_.boundaryValue) return;
   const int n = shape_.n;
   auto globalOf = [&](const Block<Real>& b, std::int64_t idx) {
-    const long local = idx - BlockShape::kLead;
-    const int z = int(local / shape_.planeStride), y = int((local % shape_.planeStride) / shape_.rowStride),
-              x = int(local % shape_.rowStride);
+    const auto [x, y, z] = shape_.coordinates(idx);
     return domain_.wrap(
         {long(b.coord[0]) * n + x - 1, long(b.coord[1]) * n + y - 1, long(b.coord[2]) * n + z - 1});
   };
