@@ -50,6 +50,47 @@ void forTouchedForces(lbm::Fluid<L, Real>& fluid, const Stencils& stencils, Whol
   }
 }
 
+// The spread cell forces of this rank summed (the report's Eulerian force):
+// rows in chunks, each summed in row order, then the chunks in order, so the
+// sum is the same for any thread count.
+std::array<double, 3> eulerianSum(const Stencils& stencils) {
+  const double* fx = stencils.field(FX);
+  const double* fy = stencils.field(FY);
+  const double* fz = stencils.field(FZ);
+  const auto& touched = stencils.cells();
+  const auto& rows = stencils.rows();
+  constexpr int kChunk = 64;
+  const int nr = int(rows.size());
+  const int chunks = (nr + kChunk - 1) / kChunk;
+  std::vector<std::array<double, 3>> part(static_cast<std::size_t>(chunks));
+#pragma omp parallel for schedule(static)
+  for (int c = 0; c < chunks; ++c) {
+    double l0 = 0, l1 = 0, l2 = 0;
+    for (int q = c * kChunk; q < std::min(nr, (c + 1) * kChunk); ++q) {
+      const auto& row = rows[std::size_t(q)];
+      if (row.last - row.first == row.length) {
+        for (int x = 0; x < row.length; ++x) {
+          l0 += fx[row.compact + x];
+          l1 += fy[row.compact + x];
+          l2 += fz[row.compact + x];
+        }
+        continue;
+      }
+      for (int i = row.first; i < row.last; ++i) {
+        const int k = touched[std::size_t(i)].compact;
+        l0 += fx[k];
+        l1 += fy[k];
+        l2 += fz[k];
+      }
+    }
+    part[std::size_t(c)] = {l0, l1, l2};
+  }
+  std::array<double, 3> sum{0, 0, 0};
+  for (const auto& p : part)
+    for (int d = 0; d < 3; ++d) sum[d] += p[d];
+  return sum;
+}
+
 }  // namespace
 
 template <class L, class Real>
@@ -385,53 +426,14 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
 
   // First pass also gives each marker its fluid weight W and density.
   interpolate<4, true>({RHO, UX, UY, UZ}, first_, comm);
-  W_.assign(np, 0.0);
-  scale_.assign(np, 0.0);
-  rhoM_.assign(np, 0.0);
-  uM_.assign(np, {0, 0, 0});
-  int bad = -1;
-  for (int p = 0; p < np && bad < 0; ++p)
-    if (stencils_.marker(p).owner < 0 || (stencils_.computes(p) && !(first_[std::size_t(p) * 5] > 0))) bad = p;
-  if (ranks > 1) MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_INT, MPI_MAX, comm);
-  if (bad >= 0)
-    throw std::runtime_error("immersed boundary: marker " + std::to_string(bad) + " at (" +
-                             std::to_string(markers.position[bad][0]) + ", " + std::to_string(markers.position[bad][1]) +
-                             ", " + std::to_string(markers.position[bad][2]) +
-                             ") has no fluid cell in its support at step " + std::to_string(fluid.time()));
-  // Four markers at a time where all four are computed here: the five
-  // divisions per marker were a chain of scalar divisions (lane-wise IEEE,
-  // so the same quotients).
-  auto computed4 = [&](int p) {
-    return p + 4 <= np && stencils_.computes(p) && stencils_.computes(p + 1) && stencils_.computes(p + 2) &&
-           stencils_.computes(p + 3);
-  };
-  for (int p = 0; p < np;) {
-    if (computed4(p)) {
-      const auto lanes = [&](auto value) { return simd::v4{value(p), value(p + 1), value(p + 2), value(p + 3)}; };
-      simd::v4 r[5];
-      for (int k = 0; k < 5; ++k) r[k] = lanes([&](int q) { return first_[std::size_t(q) * 5 + k]; });
-      const simd::v4 area = lanes([&](int q) { return markers.area[q]; });
-      const simd::v4 scale = area / r[0], rho = r[1] / r[0], ux = r[2] / r[0], uy = r[3] / r[0], uz = r[4] / r[0];
-      for (int l = 0; l < 4; ++l) {
-        W_[p + l] = r[0][l];
-        scale_[p + l] = scale[l];
-        rhoM_[p + l] = rho[l];
-        uM_[p + l] = {ux[l], uy[l], uz[l]};
-      }
-      p += 4;
-      continue;
-    }
-    if (stencils_.computes(p)) {
-      const double* r = &first_[std::size_t(p) * 5];
-      W_[p] = r[0];
-      scale_[p] = markers.area[p] / r[0];  // the spread's factor, once per step instead of once per iteration
-      rhoM_[p] = r[1] / r[0];
-      uM_[p] = {r[2] / r[0], r[3] / r[0], r[4] / r[0]};
-    }
-    ++p;
-  }
+  W_.resize(np);
+  scale_.resize(np);
+  rhoM_.resize(np);
+  uM_.resize(np);
   // Per marker, gathered from its owner at the end: force (3), slip before, slip after.
   gather_.assign(std::size_t(np) * 5, 0.0);
+  force_.assign(np, {0, 0, 0});
+  dF_.resize(np);
   const bool freeSlip = params_.tangential == Tangential::FreeSlip;
   // The velocity error the forcing removes: all of U - u, or its normal part.
   auto error = [&](int p) {
@@ -448,51 +450,102 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
     const auto e = error(p);
     return std::sqrt(e[0] * e[0] + e[1] * e[1] + e[2] * e[2]);
   };
-  for (int p = 0; p < np; ++p)
-    if (stencils_.computes(p)) gather_[std::size_t(p) * 5 + 3] = slip(p);
+  // This iteration's force change of a marker (added to its force).
+  auto change = [&](int p) {
+    std::array<double, 3> dF = error(p);
+    for (int d = 0; d < 3; ++d) {
+      dF[d] *= 2 * rhoM_[p];
+      force_[p][d] += dF[d];
+    }
+    return dF;
+  };
+  // The marker bookkeeping runs on all threads (as serial loops it held the
+  // second thread idle: fixed markers 1.48-1.50 -> 1.40 ms on two threads),
+  // four markers at a time where all four are computed here (their
+  // divisions were a chain of scalar ones; lane-wise IEEE, the same quotients).
+  const int threads = omp_get_max_threads();
+  const int groups = (np + 3) / 4;
+  auto computed4 = [&](int p) {
+    return p + 4 <= np && stencils_.computes(p) && stencils_.computes(p + 1) && stencils_.computes(p + 2) &&
+           stencils_.computes(p + 3);
+  };
+  int bad = np;  // the first marker with no fluid in its support
+#pragma omp parallel for schedule(static) reduction(min : bad)
+  for (int g = 0; g < groups; ++g) {
+    const int p0 = 4 * g, p1 = std::min(np, p0 + 4);
+    for (int p = p0; p < p1; ++p)
+      if (stencils_.marker(p).owner < 0 || (stencils_.computes(p) && !(first_[std::size_t(p) * 5] > 0)))
+        bad = std::min(bad, p);
+    if (computed4(p0)) {
+      const auto lanes = [&](auto value) { return simd::v4{value(p0), value(p0 + 1), value(p0 + 2), value(p0 + 3)}; };
+      simd::v4 r[5];
+      for (int k = 0; k < 5; ++k) r[k] = lanes([&](int q) { return first_[std::size_t(q) * 5 + k]; });
+      const simd::v4 area = lanes([&](int q) { return markers.area[q]; });
+      const simd::v4 scale = area / r[0], rho = r[1] / r[0], ux = r[2] / r[0], uy = r[3] / r[0], uz = r[4] / r[0];
+      for (int l = 0; l < 4; ++l) {
+        W_[p0 + l] = r[0][l];
+        scale_[p0 + l] = scale[l];
+        rhoM_[p0 + l] = rho[l];
+        uM_[p0 + l] = {ux[l], uy[l], uz[l]};
+      }
+    } else {
+      for (int p = p0; p < p1; ++p) {
+        if (!stencils_.computes(p)) continue;
+        const double* r = &first_[std::size_t(p) * 5];
+        W_[p] = r[0];
+        scale_[p] = markers.area[p] / r[0];  // the spread's factor, once per step instead of once per iteration
+        rhoM_[p] = r[1] / r[0];
+        uM_[p] = {r[2] / r[0], r[3] / r[0], r[4] / r[0]};
+      }
+    }
+    for (int p = p0; p < p1; ++p) {
+      if (!stencils_.computes(p)) continue;
+      gather_[std::size_t(p) * 5 + 3] = slip(p);
+      if (threads > 1) dF_[p] = change(p);  // one thread: computed as it is spread
+    }
+  }
+  if (bad == np) bad = -1;
+  if (ranks > 1) MPI_Allreduce(MPI_IN_PLACE, &bad, 1, MPI_INT, MPI_MAX, comm);
+  if (bad >= 0)
+    throw std::runtime_error("immersed boundary: marker " + std::to_string(bad) + " at (" +
+                             std::to_string(markers.position[bad][0]) + ", " + std::to_string(markers.position[bad][1]) +
+                             ", " + std::to_string(markers.position[bad][2]) +
+                             ") has no fluid cell in its support at step " + std::to_string(fluid.time()));
 
-  force_.assign(np, {0, 0, 0});
-  dF_.resize(np);
   for (int it = 0; it < params_.iterations; ++it) {
     if (it > 0) {
       interpolateVelocity(result_, comm);
-      for (int p = 0; p < np;) {
-        if (computed4(p)) {  // as above
+#pragma omp parallel for schedule(static)
+      for (int g = 0; g < groups; ++g) {
+        const int p0 = 4 * g, p1 = std::min(np, p0 + 4);
+        if (computed4(p0)) {  // as above
           simd::v4 u[3], w;
           for (int l = 0; l < 4; ++l) {
             for (int d = 0; d < 3; ++d)
-              u[d][l] = first_[std::size_t(p + l) * 5 + 2 + d] + result_[std::size_t(p + l) * 3 + d];
-            w[l] = W_[p + l];
+              u[d][l] = first_[std::size_t(p0 + l) * 5 + 2 + d] + result_[std::size_t(p0 + l) * 3 + d];
+            w[l] = W_[p0 + l];
           }
           for (int d = 0; d < 3; ++d) u[d] /= w;
-          for (int l = 0; l < 4; ++l) uM_[p + l] = {u[0][l], u[1][l], u[2][l]};
-          p += 4;
-          continue;
+          for (int l = 0; l < 4; ++l) uM_[p0 + l] = {u[0][l], u[1][l], u[2][l]};
+        } else {
+          for (int p = p0; p < p1; ++p)
+            if (stencils_.computes(p))
+              for (int d = 0; d < 3; ++d)
+                uM_[p][d] = (first_[std::size_t(p) * 5 + 2 + d] + result_[std::size_t(p) * 3 + d]) / W_[p];
         }
-        if (stencils_.computes(p))
-          for (int d = 0; d < 3; ++d) uM_[p][d] = (first_[std::size_t(p) * 5 + 2 + d] + result_[std::size_t(p) * 3 + d]) / W_[p];
-        ++p;
+        if (threads > 1)
+          for (int p = p0; p < p1; ++p)
+            if (stencils_.computes(p)) dF_[p] = change(p);
       }
     }
     // Spread in marker order: every rank (and thread) adds to a cell in the
     // same order. One thread: each marker's change spread at once (its
     // arithmetic hides under the spread's stores; as a pass of its own it
     // cost 0.1 ms a step here).
-    auto change = [&](int p) {
-      std::array<double, 3> dF = error(p);
-      for (int d = 0; d < 3; ++d) {
-        dF[d] *= 2 * rhoM_[p];
-        force_[p][d] += dF[d];
-      }
-      return dF;
-    };
-    if (omp_get_max_threads() == 1) {
+    if (threads == 1) {
       for (int p = 0; p < np; ++p)
         if (stencils_.computes(p)) stencils_.spread(p, change(p), scale_[p]);
     } else {
-#pragma omp parallel for schedule(static)
-      for (int p = 0; p < np; ++p)
-        if (stencils_.computes(p)) dF_[p] = change(p);
       stencils_.spreadAll(dF_, scale_);
     }
   }
@@ -500,9 +553,13 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
   // serves only the report, so it is skipped when not asked for.
   const bool slipAfter = measureSlip_;
   if (slipAfter) interpolateVelocity(result_, comm);
+#pragma omp parallel for schedule(static)
   for (int p = 0; p < np; ++p) {
-    if (stencils_.marker(p).owner != rank) continue;
     double* g = &gather_[std::size_t(p) * 5];
+    if (stencils_.marker(p).owner != rank) {  // non-owners of split markers send zeros
+      std::fill_n(g, 5, 0.0);
+      continue;
+    }
     g[0] = force_[p][0];
     g[1] = force_[p][1];
     g[2] = force_[p][2];
@@ -510,26 +567,40 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
     for (int d = 0; d < 3; ++d) uM_[p][d] = (first_[std::size_t(p) * 5 + 2 + d] + result_[std::size_t(p) * 3 + d]) / W_[p];
     g[4] = slip(p);
   }
-  for (int p = 0; p < np; ++p)  // non-owners of split markers send zeros
-    if (stencils_.marker(p).owner != rank) std::fill_n(&gather_[std::size_t(p) * 5], 5, 0.0);
   if (ranks > 1) MPI_Allreduce(MPI_IN_PLACE, gather_.data(), int(gather_.size()), MPI_DOUBLE, MPI_SUM, comm);
 
+  // The report's sums in chunks of markers, each summed in marker order,
+  // then the chunks in order: the same for any thread or rank count.
   ForcingReport rep;
-  double sum2 = 0;
   markers.force.resize(np);
-  for (int p = 0; p < np; ++p) {
-    const double* g = &gather_[std::size_t(p) * 5];
-    markers.force[p] = {g[0], g[1], g[2]};
-    rep.slipBefore = std::max(rep.slipBefore, g[3]);
-    rep.slipMax = std::max(rep.slipMax, g[4]);
-    sum2 += g[4] * g[4];
-    for (int d = 0; d < 3; ++d) rep.lagrangianForce[d] += g[d] * markers.area[p];
+  constexpr int kChunk = 256;
+  const int chunks = (np + kChunk - 1) / kChunk;
+  std::vector<std::array<double, 6>> part(static_cast<std::size_t>(chunks));  // slip before (max), after (max), sum2, force
+#pragma omp parallel for schedule(static)
+  for (int c = 0; c < chunks; ++c) {
+    std::array<double, 6> a{0, 0, 0, 0, 0, 0};
+    for (int p = c * kChunk; p < std::min(np, (c + 1) * kChunk); ++p) {
+      const double* g = &gather_[std::size_t(p) * 5];
+      markers.force[p] = {g[0], g[1], g[2]};
+      a[0] = std::max(a[0], g[3]);
+      a[1] = std::max(a[1], g[4]);
+      a[2] += g[4] * g[4];
+      for (int d = 0; d < 3; ++d) a[3 + d] += g[d] * markers.area[p];
+    }
+    part[std::size_t(c)] = a;
+  }
+  double sum2 = 0;
+  for (const auto& a : part) {
+    rep.slipBefore = std::max(rep.slipBefore, a[0]);
+    rep.slipMax = std::max(rep.slipMax, a[1]);
+    sum2 += a[2];
+    for (int d = 0; d < 3; ++d) rep.lagrangianForce[d] += a[3 + d];
   }
   rep.slipRms = np > 0 ? std::sqrt(sum2 / np) : 0;
   if (!slipAfter) rep.slipMax = rep.slipRms = std::numeric_limits<double>::quiet_NaN();
 
   const std::size_t cells = fluid.shape().cells;
-  std::array<double, 3> local{0, 0, 0};
+  const std::array<double, 3> local = eulerianSum(stencils_);
   // What was there before, so withdraw() can restore it exactly.
   // (The stencils, and so their cells, stay as they are until the next apply.)
   // Restored: it is saved_ already, and the blocks need not be read.
@@ -541,27 +612,7 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
   const auto& touched = stencils_.cells();
   if (defer) {
     // The blocks get saved_ + the IB force while the next step sweeps them
-    // (stepHooks); the sums in the write-back's order.
-    const auto& rows = stencils_.rows();
-    for (const auto& row : rows) {
-      if (row.last - row.first == row.length) {
-        const double *gx = fx + row.compact, *gy = fy + row.compact, *gz = fz + row.compact;
-        double l0 = local[0], l1 = local[1], l2 = local[2];
-        for (int x = 0; x < row.length; ++x) {
-          l0 += gx[x];
-          l1 += gy[x];
-          l2 += gz[x];
-        }
-        local = {l0, l1, l2};
-        continue;
-      }
-      for (int i = row.first; i < row.last; ++i) {
-        const int k = touched[i].compact;
-        local[0] += fx[k];
-        local[1] += fy[k];
-        local[2] += fz[k];
-      }
-    }
+    // (stepHooks).
     pending_ = true;
   } else if (restored)
     forTouchedForces(
@@ -569,56 +620,38 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
         [&](Real* f0, Real* f1, Real* f2, const Stencils::Row& row) {
           const double *gx = fx + row.compact, *gy = fy + row.compact, *gz = fz + row.compact;
           const std::array<Real, 3>* sv = saved_.data() + row.first;
-          // The running sums in registers (in memory, as the lambda's
-          // captures, they chained a store and a load per cell), same order.
-          double l0 = local[0], l1 = local[1], l2 = local[2];
           for (int x = 0; x < row.length; ++x) {
             f0[x] = sv[x][0] + Real(gx[x]);
             f1[x] = sv[x][1] + Real(gy[x]);
             f2[x] = sv[x][2] + Real(gz[x]);
-            l0 += gx[x];
-            l1 += gy[x];
-            l2 += gz[x];
           }
-          local = {l0, l1, l2};
         },
         [&](Real* F, std::ptrdiff_t idx, int i) {
           const int k = touched[i].compact;
           F[idx] = saved_[i][0] + Real(fx[k]);
           F[cells + idx] = saved_[i][1] + Real(fy[k]);
           F[2 * cells + idx] = saved_[i][2] + Real(fz[k]);
-          local[0] += fx[k];
-          local[1] += fy[k];
-          local[2] += fz[k];
         });
   else
     forTouchedForces(
-      fluid, stencils_,
-      [&](Real* f0, Real* f1, Real* f2, const Stencils::Row& row) {
-        const double *gx = fx + row.compact, *gy = fy + row.compact, *gz = fz + row.compact;
-        std::array<Real, 3>* sv = saved_.data() + row.first;
-        double l0 = local[0], l1 = local[1], l2 = local[2];
-        for (int x = 0; x < row.length; ++x) {
-          sv[x] = {f0[x], f1[x], f2[x]};
-          f0[x] += Real(gx[x]);
-          f1[x] += Real(gy[x]);
-          f2[x] += Real(gz[x]);
-          l0 += gx[x];
-          l1 += gy[x];
-          l2 += gz[x];
-        }
-        local = {l0, l1, l2};
-      },
-      [&](Real* F, std::ptrdiff_t idx, int i) {
-        const int k = touched[i].compact;
-        saved_[i] = {F[idx], F[cells + idx], F[2 * cells + idx]};
-        F[idx] += Real(fx[k]);
-        F[cells + idx] += Real(fy[k]);
-        F[2 * cells + idx] += Real(fz[k]);
-        local[0] += fx[k];
-        local[1] += fy[k];
-        local[2] += fz[k];
-      });
+        fluid, stencils_,
+        [&](Real* f0, Real* f1, Real* f2, const Stencils::Row& row) {
+          const double *gx = fx + row.compact, *gy = fy + row.compact, *gz = fz + row.compact;
+          std::array<Real, 3>* sv = saved_.data() + row.first;
+          for (int x = 0; x < row.length; ++x) {
+            sv[x] = {f0[x], f1[x], f2[x]};
+            f0[x] += Real(gx[x]);
+            f1[x] += Real(gy[x]);
+            f2[x] += Real(gz[x]);
+          }
+        },
+        [&](Real* F, std::ptrdiff_t idx, int i) {
+          const int k = touched[i].compact;
+          saved_[i] = {F[idx], F[cells + idx], F[2 * cells + idx]};
+          F[idx] += Real(fx[k]);
+          F[cells + idx] += Real(fy[k]);
+          F[2 * cells + idx] += Real(fz[k]);
+        });
   if (ranks > 1) MPI_Allreduce(local.data(), rep.eulerianForce.data(), 3, MPI_DOUBLE, MPI_SUM, comm);
   else rep.eulerianForce = local;
   return rep;

@@ -129,6 +129,7 @@ class Stencils {
   // contiguous, so a stencil's x rows stay SIMD strips, and the whole
   // working set is a few values per touched cell (it stays in cache).
   double* field(Field f) { return fields_.data() + std::size_t(f) * stride_; }
+  const double* field(Field f) const { return fieldPtr(f); }
   std::size_t stride() const { return stride_; }  // values per field
 
   // Canonical weighted sums of C fields over marker p's local slots;
