@@ -152,6 +152,16 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
   if (mode <= 2) {
     if (mode == 2) {
       for (const auto& r : restencil_) markers_[std::size_t(r.marker)].row = r.row;
+      for (const auto& r : generalRestencil_) {
+        const std::size_t g = std::size_t(markers_[std::size_t(r.marker)].general) * kSlots;
+        for (int k = 0; k < kSlots; ++k) {
+          gIndex_[g + k] = r.index[std::size_t(k)];
+          gBlock_[g + k] = r.block[std::size_t(k)];
+          gCell_[g + k] = r.cell[std::size_t(k)];
+          gWeight_[g + k] = 0.0;  // the weights below, for the slots kept
+        }
+        hasLocal_[std::size_t(r.marker)] = r.hasLocal;
+      }
       spreadPlan_.layout = 0;  // its items follow the markers' rows
       lastI0_ = i0_;
     }
@@ -168,7 +178,7 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
   }
 
   // Markers crossed beyond the layout: the new one keeps room for the next
-  // crossings; where they were general or split, it would only cost.
+  // crossings; where one changed kind or owner, it would only cost.
   if (sameMarkers && i0_ != lastI0_) margin_ = mode == 3;
   if (beforeNewLayout) beforeNewLayout();
   markers_.assign(np, Marker{});
@@ -222,38 +232,7 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
             else if (!r[jx]) r[jx] = 2;
         }
       fastRows_ += 16;
-      if (margin_) {
-        // The box grown by one cell per side: its local fluid cells become
-        // kernel cells of the layout (zero weights until a marker moves in).
-        std::array<std::array<int, 6>, 3> mb, ml;
-        for (int a = 0; a < 3; ++a)
-          for (int j = 0; j < 6; ++j) {
-            long c = i0[a] - 1 + j;
-            if (periodic[a]) c = ((c % N[a]) + N[a]) % N[a];
-            if (c < 0 || c >= N[a]) {
-              mb[a][j] = -1;
-              continue;
-            }
-            mb[a][j] = int(c / n);
-            ml[a][j] = int(c - long(mb[a][j]) * n) + 1;
-          }
-        std::array<int, 3> lastB{-1, -1, -1};
-        int lastLb = -1;
-        for (int jz = 0; jz < 6; ++jz)
-          for (int jy = 0; jy < 6; ++jy)
-            for (int jx = 0; jx < 6; ++jx) {
-              if (mb[0][jx] < 0 || mb[1][jy] < 0 || mb[2][jz] < 0) continue;
-              const std::array<int, 3> b{mb[0][jx], mb[1][jy], mb[2][jz]};
-              if (b != lastB) {
-                const auto id = domain_.neighbor(b, {0, 0, 0});
-                lastB = b;
-                lastLb = id && domain_.block(*id).rank == rank_ ? localOf_[*id] : -1;
-              }
-              if (lastLb < 0) continue;
-              const auto idx = shape_.index(ml[0][jx], ml[1][jy], ml[2][jz]);
-              if (lbm::CellType(types[lastLb][idx]) == lbm::CellType::Fluid) marks(lastLb)[idx] = 1;
-            }
-      }
+      if (margin_) markMargin(i0, p > 0 ? &i0_[p - 1] : nullptr, types);
       continue;
     }
     // General: slot by slot.
@@ -297,6 +276,7 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
       m.split = int(split_.size());
       split_.push_back(int(p));
     }
+    if (margin_) markMargin(i0, p > 0 ? &i0_[p - 1] : nullptr, types);
   }
   // A split marker's owner is the lowest rank with fluid in its box (the
   // first rank met in slot order may hold only walls there).
@@ -415,22 +395,89 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
   return true;
 }
 
-bool Stencils::touchesRank(const Box& box) const {
-  std::array<int, 3> lastB{-1, -1, -1};
-  for (int jz = 0; jz < 4; ++jz)
-    for (int jy = 0; jy < 4; ++jy)
-      for (int jx = 0; jx < 4; ++jx) {
-        const std::array<int, 3> b{box.bc[0][jx], box.bc[1][jy], box.bc[2][jz]};
-        if (b[0] < 0 || b[1] < 0 || b[2] < 0 || b == lastB) continue;
-        lastB = b;
-        const auto id = domain_.neighbor(b, {0, 0, 0});
-        if (id && domain_.block(*id).rank == rank_) return true;
+void Stencils::markMargin(const std::array<long, 3>& i0, const std::array<long, 3>* prev,
+                          const std::vector<const std::uint8_t*>& types) {
+  // Per axis, the six cells' block and local coordinate (block -1: beyond a
+  // wall); then row by row, one block lookup per run of x cells in a block
+  // (the cell by cell loop cost a margin rebuild 2.6x a tight one). Cells
+  // in the grown box of the marker before (prev) are marked already: on a
+  // sheet the next marker's box is one cell over, so only a slice is new.
+  const int n = shape_.n;
+  const auto N = domain_.cells();
+  const auto& periodic = domain_.spec().periodic;
+  // Lanes step from the first one: a division only there and where a lane
+  // wraps or crosses a wall (two 64-bit divisions per lane were most of it).
+  std::array<std::array<int, 6>, 3> mb, ml;
+  for (int a = 0; a < 3; ++a) {
+    long c = i0[a] - 1;
+    if (periodic[a]) c = ((c % N[a]) + N[a]) % N[a];
+    int b = -1, l = 0;
+    for (int j = 0; j < 6; ++j, ++c) {
+      if (periodic[a] && c == N[a]) {
+        c = 0;
+        b = -1;
       }
-  return false;
+      if (c < 0 || c >= N[a]) {
+        mb[a][j] = -1;
+        b = -1;
+        continue;
+      }
+      if (b < 0 || l == n) {
+        b = int(c / n);
+        l = int(c - long(b) * n) + 1;
+      } else {
+        ++l;
+      }
+      mb[a][j] = b;
+      ml[a][j] = l;
+    }
+  }
+  // Per axis and lane: inside the previous grown box.
+  std::array<std::array<bool, 6>, 3> seen{};
+  for (int a = 0; a < 3; ++a)
+    for (int j = 0; j < 6; ++j) seen[a][j] = prev && i0[a] + j >= (*prev)[a] && i0[a] + j <= (*prev)[a] + 5;
+  std::array<int, 3> lastB{-1, -1, -1};
+  int lastLb = -1;
+  for (int jz = 0; jz < 6; ++jz) {
+    if (mb[2][jz] < 0) continue;
+    for (int jy = 0; jy < 6; ++jy) {
+      if (mb[1][jy] < 0) continue;
+      const bool rowSeen = seen[1][jy] && seen[2][jz];
+      for (int jx = 0; jx < 6;) {
+        if (mb[0][jx] < 0 || (rowSeen && seen[0][jx])) {
+          ++jx;
+          continue;
+        }
+        int end = jx + 1;  // a run of cells in one block, consecutive in x
+        while (end < 6 && mb[0][end] == mb[0][jx] && ml[0][end] == ml[0][end - 1] + 1 && !(rowSeen && seen[0][end]))
+          ++end;
+        const std::array<int, 3> b{mb[0][jx], mb[1][jy], mb[2][jz]};
+        if (b != lastB) {
+          const auto id = domain_.neighbor(b, {0, 0, 0});
+          lastB = b;
+          lastLb = id && domain_.block(*id).rank == rank_ ? localOf_[*id] : -1;
+        }
+        if (lastLb >= 0) {
+          const int lb = lastLb;
+          auto& mk = mark_[std::size_t(lb)];
+          const std::uint8_t* type = types[std::size_t(lb)];
+          const auto first = shape_.index(ml[0][jx], ml[1][jy], ml[2][jz]);
+          for (auto idx = first; idx < first + (end - jx); ++idx) {
+            if (lbm::CellType(type[idx]) != lbm::CellType::Fluid) continue;
+            if (mk.empty()) mk.assign(shape_.cells, 0);
+            touchedBlocks_[std::size_t(lb)] = 1;
+            mk[std::size_t(idx)] = 1;
+          }
+        }
+        jx = end;
+      }
+    }
+  }
 }
 
 int Stencils::canRestencil(const std::vector<const std::uint8_t*>& types) {
   restencil_.clear();
+  generalRestencil_.clear();
   const int P = points_;
   const int n = shape_.n;
   const double inv = 1.0 / shape_.rowStride, half = 0.5 * inv;
@@ -440,8 +487,51 @@ int Stencils::canRestencil(const std::vector<const std::uint8_t*>& types) {
     Box box;
     boxOf(i0_[p], box);
     if (m.general >= 0) {
-      // No fluid of this rank in the old box: fine if none in the new one.
-      if (m.split >= 0 || hasLocal_[p] || touchesRank(box)) return 2;
+      // New slots, as a fresh build would make them; the marker must stay
+      // what it was (general, split or not, the same owner), its local
+      // fluid slots kernel cells of the layout. (A general marker whose new
+      // box could be fast stays general: the two agree bitwise.)
+      GeneralRestencil r{int(p), {}, {}, {}, false};
+      r.index.fill(-1);
+      r.block.fill(-1);
+      r.cell.fill(0);
+      int first = -1;
+      bool split = false;
+      std::array<int, 3> lastBlock{-1, -1, -1};
+      int gid = -1;
+      for (int jz = 0; jz < P; ++jz)
+        for (int jy = 0; jy < P; ++jy)
+          for (int jx = 0; jx < P; ++jx) {
+            if (box.bc[0][jx] < 0 || box.bc[1][jy] < 0 || box.bc[2][jz] < 0) continue;
+            const std::array<int, 3> b{box.bc[0][jx], box.bc[1][jy], box.bc[2][jz]};
+            if (b != lastBlock) {
+              const auto id = domain_.neighbor(b, {0, 0, 0});
+              gid = id ? *id : -1;
+              lastBlock = b;
+            }
+            if (gid < 0) continue;
+            const int rank = domain_.block(gid).rank;
+            if (first < 0) first = rank;
+            else if (rank != first) split = true;
+            if (rank != rank_) continue;
+            const int lb = localOf_[gid];
+            const auto idx = shape_.index(box.lc[0][jx], box.lc[1][jy], box.lc[2][jz]);
+            if (lbm::CellType(types[lb][idx]) != lbm::CellType::Fluid) continue;
+            if (kernelCell_[lb].empty() || !kernelCell_[lb][std::size_t(idx)]) return 1;
+            const int k = jx + 4 * (jy + 4 * jz);
+            const std::ptrdiff_t row = std::ptrdiff_t(double(idx - lbm::BlockShape::kLead) * inv + half);
+            r.index[k] = rowBase_[lb][row] + int(idx);
+            r.block[k] = lb;
+            r.cell[k] = idx;
+            r.hasLocal = true;
+          }
+      if (split != (m.split >= 0)) return 2;
+      // A split marker's owner is the lowest rank with fluid in its box: it
+      // stays if it keeps fluid there and no lower rank gains some (each
+      // rank checks its part; the mode is the maximum over ranks).
+      if (!split && first != m.owner) return 2;
+      if (split && (m.owner < 0 || (r.hasLocal && rank_ < m.owner) || (!r.hasLocal && rank_ == m.owner))) return 2;
+      if (r.hasLocal || hasLocal_[p]) generalRestencil_.push_back(r);
       continue;
     }
     std::array<int, 16> rowBlock;

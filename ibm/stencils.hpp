@@ -209,19 +209,34 @@ class Stencils {
   // Whether the box is a fast stencil here (its rows' local blocks and cells).
   bool fastRows(const Box& box, const std::vector<const std::uint8_t*>& types, std::array<int, 16>& rowBlock,
                 std::array<std::ptrdiff_t, 16>& rowCell) const;
-  // Markers that moved into other boxes keep the layout if every new box is
-  // a fast one whose rows and kernel cells the layout already holds (its
-  // margin, see margin_): their new compact rows go to restencil_, applied
-  // once every rank agrees. 0: they can; 1: a new box leaves the layout (a
-  // margin helps); 2: a crossing general or split marker, or one that
-  // becomes so (full rebuild, and a margin would not help).
+  // Markers that moved into other boxes keep the layout if every new box's
+  // local kernel cells are in it already (its margin, see margin_) and each
+  // marker stays the kind it was (fast, general, split; the same owner):
+  // the new compact rows of fast markers go to restencil_, the new slots of
+  // general and split ones to generalRestencil_, applied once every rank
+  // agrees. 0: they can; 1: a new box leaves the layout (a margin helps);
+  // 2: a marker changes kind or owner (full rebuild, and a margin would not
+  // help).
   int canRestencil(const std::vector<const std::uint8_t*>& types);
-  bool touchesRank(const Box& box) const;
+  // Once markers cross cells, every box grown by one cell per side: its
+  // local fluid cells become kernel cells of the layout (zero weights until
+  // a marker moves in), so later crossings within a cell only restencil.
+  void markMargin(const std::array<long, 3>& i0, const std::array<long, 3>* prev,
+                  const std::vector<const std::uint8_t*>& types);
   struct Restencil {
     int marker;
     std::array<int, 16> row;
   };
   std::vector<Restencil> restencil_;
+  // A general (or split) marker's new slots: compact index (-1 none), local
+  // block and cell, and whether this rank holds fluid of it.
+  struct GeneralRestencil {
+    int marker;
+    std::array<int, kSlots> index, block;
+    std::array<std::ptrdiff_t, kSlots> cell;
+    bool hasLocal;
+  };
+  std::vector<GeneralRestencil> generalRestencil_;
   template <bool AllRows>
   void spreadFast(const Marker& m, std::uint32_t rows, const std::array<double, 3>& dF, double scale);
   // A general marker's slots with compact index in [lo, hi).
@@ -254,7 +269,7 @@ class Stencils {
   std::vector<std::vector<std::array<int, 2>>> rowSpan_;
   std::vector<std::vector<std::uint8_t>> kernelCell_;
   // Once markers have crossed into other cells, every full layout holds a
-  // margin of one cell around each fast box (about 1.5x the cells of a
+  // margin of one cell around each box (about 1.5x the cells of a
   // sheet), so the next crossings only restencil the markers that crossed.
   bool margin_ = false;
   std::vector<int> split_;

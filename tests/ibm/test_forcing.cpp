@@ -234,61 +234,86 @@ TEST(Forcing, SmallMoveEqualsFreshBuild) {
 
 // Markers crossing into other cells: the first crossing rebuilds the layout
 // with a margin of one cell around every box, later ones only restencil the
-// markers that crossed (the layout stays on one rank, where nothing splits).
-// Each step equals a forcing built afresh at the new place, bitwise (the sums
-// do not depend on the layout), on 1 and 2 ranks; Roma 3 has padded strips.
+// markers that crossed. Each step equals a forcing built afresh at the new
+// place, bitwise (the sums do not depend on the layout), on 1 and 2 ranks;
+// Roma 3 has padded strips. The first sheet crosses the rank face of two
+// ranks (z = 8): its markers change kind, so there the layout is rebuilt;
+// the second one straddles the rank face and touches the wall y = 0 and
+// keeps the layout on 1 and 2 ranks: its split and wall (general) markers
+// cross cells in x and y and restencil too.
 TEST(Forcing, CrossingMarkersEqualFreshBuild) {
-  for (auto k : {ibm::KernelType::Peskin4, ibm::KernelType::Roma3})
-    for (MPI_Comm comm : {MPI_COMM_WORLD, MPI_COMM_SELF}) {
-      lbm::Domain domain(kSpec, comm);
-      // One fluid (a new one has new cell-type arrays, which rebuilds),
-      // the same state for both forcings.
-      lbm::Fluid<L, double> fluid(domain, {}, channel());
-      auto force = [&](ibm::Forcing<L, double>& forcing, ibm::Markers& markers) {
-        initFlow(fluid);
-        fluid.clearForces();
-        forcing.apply(fluid, markers);
-        return markers.force;
-      };
-      // A plate normal to x inside the blocks at x 8..15, across the y face.
-      ibm::Surface s;
-      s.nodes = {{11.4, 5.2, 9.6}, {11.4, 10.7, 9.6}, {11.4, 10.7, 12.1}, {11.4, 5.2, 12.1}};
-      s.quads = {{0, 1, 2, 3}};
-      s.velocities.assign(4, {0.004, 0.001, 0});
-      ibm::Markers markers(s, 0.7);
-      ibm::Forcing<L, double> reused(domain, {k, 3});
-      force(reused, markers);
-      // reapply() (withdraw and apply fused, the coupled runs' path) on a
-      // fluid of its own whose force arrays keep its last force.
-      lbm::Fluid<L, double> fluidFused(domain, {}, channel());
-      ibm::Forcing<L, double> fused(domain, {k, 3});
-      ibm::Markers markersFused(s, 0.7);
-      initFlow(fluidFused);
-      fluidFused.clearForces();
-      fused.apply(fluidFused, markersFused);
-      std::vector<std::uint64_t> layouts;
-      for (int move = 0; move < 4; ++move) {
-        const double sign = move < 2 ? 1 : -1;  // there and back, as a fluttering sheet
-        for (auto& x : markers.position) x = {x[0] + sign * 0.6, x[1] + sign * 0.45, x[2] - sign * 0.35};
-        ibm::Forcing<L, double> fresh(domain, {k, 3});
-        const auto a = force(reused, markers);
-        const auto b = force(fresh, markers);
-        markersFused.position = markers.position;
+  ibm::Surface changing;
+  changing.nodes = {{11.4, 5.2, 9.6}, {11.4, 10.7, 9.6}, {11.4, 10.7, 12.1}, {11.4, 5.2, 12.1}};
+  changing.quads = {{0, 1, 2, 3}};
+  changing.velocities.assign(4, {0.004, 0.001, 0});
+  ibm::Surface straddling;
+  straddling.nodes = {{11.4, 5.2, 6.6}, {11.4, 10.7, 6.6}, {11.4, 10.7, 9.1}, {11.4, 5.2, 9.1},
+                      {11.4, 0.1, 2.1}, {11.4, 0.6, 2.1}, {11.4, 0.6, 5.6}, {11.4, 0.1, 5.6}};
+  straddling.quads = {{0, 1, 2, 3}, {4, 5, 6, 7}};
+  straddling.velocities.assign(8, {0.004, 0.001, 0});
+  struct Case {
+    const ibm::Surface* surface;
+    std::array<double, 3> step;
+    bool layoutStaysOnAllRanks;
+  };
+  for (const Case& c : {Case{&changing, {0.6, 0.45, -0.35}, false}, Case{&straddling, {0.6, 0.3, 0}, true}})
+    for (auto k : {ibm::KernelType::Peskin4, ibm::KernelType::Roma3})
+      for (MPI_Comm comm : {MPI_COMM_WORLD, MPI_COMM_SELF}) {
+        lbm::Domain domain(kSpec, comm);
+        // One fluid (a new one has new cell-type arrays, which rebuilds),
+        // the same state for both forcings.
+        lbm::Fluid<L, double> fluid(domain, {}, channel());
+        auto force = [&](ibm::Forcing<L, double>& forcing, ibm::Markers& markers) {
+          initFlow(fluid);
+          fluid.clearForces();
+          forcing.apply(fluid, markers);
+          return markers.force;
+        };
+        const ibm::Surface& s = *c.surface;
+        ibm::Markers markers(s, 0.7);
+        ibm::Forcing<L, double> reused(domain, {k, 3});
+        force(reused, markers);
+        // reapply() (withdraw and apply fused, the coupled runs' path) on a
+        // fluid of its own whose force arrays keep its last force.
+        lbm::Fluid<L, double> fluidFused(domain, {}, channel());
+        ibm::Forcing<L, double> fused(domain, {k, 3});
+        ibm::Markers markersFused(s, 0.7);
         initFlow(fluidFused);
-        fused.reapply(fluidFused, markersFused);
-        EXPECT_EQ(0, std::memcmp(markersFused.force.data(), b.data(), b.size() * sizeof(b[0])))
-            << ibm::toString(k) << ", reapply, move " << move;
-        layouts.push_back(reused.stencils().layout());
-        ASSERT_EQ(a.size(), b.size());
-        EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])))
-            << ibm::toString(k) << ", move " << move;
+        fluidFused.clearForces();
+        fused.apply(fluidFused, markersFused);
+        std::vector<std::uint64_t> layouts;
+        for (int move = 0; move < 4; ++move) {
+          const double sign = move < 2 ? 1 : -1;  // there and back, as a fluttering sheet
+          for (auto& x : markers.position)
+            for (int d = 0; d < 3; ++d) x[d] += sign * c.step[d];
+          ibm::Forcing<L, double> fresh(domain, {k, 3});
+          const auto a = force(reused, markers);
+          const auto b = force(fresh, markers);
+          markersFused.position = markers.position;
+          initFlow(fluidFused);
+          fused.reapply(fluidFused, markersFused);
+          EXPECT_EQ(0, std::memcmp(markersFused.force.data(), b.data(), b.size() * sizeof(b[0])))
+              << ibm::toString(k) << ", reapply, move " << move;
+          layouts.push_back(reused.stencils().layout());
+          ASSERT_EQ(a.size(), b.size());
+          EXPECT_EQ(0, std::memcmp(a.data(), b.data(), a.size() * sizeof(a[0])))
+              << ibm::toString(k) << ", move " << move;
+        }
+        // Move 0 crossed first (full rebuild, margin from then on); the later
+        // moves cross again but stay within one cell of it.
+        if (comm == MPI_COMM_SELF || c.layoutStaysOnAllRanks) {
+          for (int move = 1; move < 4; ++move) EXPECT_EQ(layouts[0], layouts[std::size_t(move)]) << ibm::toString(k);
+        }
+        // The second sheet has general (wall) markers, and split ones on two ranks.
+        if (c.layoutStaysOnAllRanks) {
+          int general = 0;
+          for (int p = 0; p < reused.stencils().points(); ++p) general += !reused.stencils().fast(p);
+          EXPECT_GT(general, 0);
+          if (domain.ranks() > 1) {
+            EXPECT_GT(reused.stencils().splitMarkers().size(), 0u);
+          }
+        }
       }
-      // Move 0 crossed first (full rebuild, margin from then on); the later
-      // moves cross again but stay within one cell of it.
-      if (comm == MPI_COMM_SELF) {
-        for (int move = 1; move < 4; ++move) EXPECT_EQ(layouts[0], layouts[std::size_t(move)]) << ibm::toString(k);
-      }
-    }
 }
 
 // withdraw() restores the force arrays exactly, so with a constant body
