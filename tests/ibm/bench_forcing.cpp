@@ -247,9 +247,9 @@ TEST(Bench, ForcingAgainstFluidStep) {
     timeStep(true);
     const auto before = forcing.stencils().layout();
     timeIb(markers, bestCrossing, true);
-    // (On several ranks the plate's markers at a rank face are split: their
-    // crossings rebuild, by design.)
-    if (r > 0 && domain.ranks() == 1) {
+    // (On several ranks too: the plate's split markers at a rank face stay
+    // split and restencil.)
+    if (r > 0) {
       EXPECT_EQ(before, forcing.stencils().layout()) << "crossing within the margin keeps the layout";
     }
     for (auto& x : markers.position) x[0] += (r % 2 ? -1e-7 : 1e-7);
