@@ -350,7 +350,7 @@ void Forcing<L, Real>::interpolate(const std::array<Field, C>& fields, std::vect
   splitBuf_.assign(split.size() * per, 0.0);
   for (std::size_t i = 0; i < split.size(); ++i)
     if (stencils_.computes(split[i])) stencils_.slotProducts<C, Weight>(split[i], fields, &splitBuf_[i * per]);
-  MPI_Allreduce(MPI_IN_PLACE, splitBuf_.data(), int(splitBuf_.size()), MPI_DOUBLE, MPI_SUM, comm);
+  stencils_.exchangeSplitSlots(splitBuf_, N);
   for (std::size_t i = 0; i < split.size(); ++i)
     Stencils::canonicalSum<N>(&splitBuf_[i * per], &out[std::size_t(split[i]) * N]);
 }
@@ -376,7 +376,7 @@ void Forcing<L, Real>::interpolateVelocity(std::vector<double>& out, MPI_Comm co
   splitBuf_.assign(split.size() * per, 0.0);
   for (std::size_t i = 0; i < split.size(); ++i)
     if (stencils_.computes(split[i])) stencils_.velocitySlots(split[i], &splitBuf_[i * per]);
-  MPI_Allreduce(MPI_IN_PLACE, splitBuf_.data(), int(splitBuf_.size()), MPI_DOUBLE, MPI_SUM, comm);
+  stencils_.exchangeSplitSlots(splitBuf_, 3);
   for (std::size_t i = 0; i < split.size(); ++i)
     Stencils::canonicalSum<3>(&splitBuf_[i * per], &out[std::size_t(split[i]) * 3]);
 }

@@ -174,6 +174,7 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
         if (gIndex_[g + k] >= 0) gWeight_[g + k] = m.phi[k & 3] * (m.phi[4 + ((k >> 2) & 3)] * m.phi[8 + (k >> 4)]);
     }
     lastPoints_ = points;
+    if (mode == 2) planSplitExchange();  // restencilled split markers may hold other slots of each rank
     return true;
   }
 
@@ -392,6 +393,7 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
   lastTypes_ = types;
   lastI0_ = i0_;
   built_ = true;
+  planSplitExchange();
   return true;
 }
 
@@ -472,6 +474,88 @@ void Stencils::markMargin(const std::array<long, 3>& i0, const std::array<long, 
         jx = end;
       }
     }
+  }
+}
+
+void Stencils::planSplitExchange() {
+  splitPeers_.clear();
+  int ranks = 1;
+  MPI_Comm_size(domain_.comm(), &ranks);
+  if (ranks == 1 || split_.empty()) return;
+  // Per split marker, the rank of each slot's block (-1: beyond a wall);
+  // the same on every rank (geometry only), so each pair of ranks lists
+  // the same slots in the same order.
+  const int P = points_;
+  const auto count = static_cast<std::size_t>(ranks);
+  std::vector<std::vector<int>> send(count), recv(count);
+  std::array<int, kSlots> slotRank;
+  std::vector<int> boxRanks;
+  for (std::size_t i = 0; i < split_.size(); ++i) {
+    Box box;
+    boxOf(i0_[std::size_t(split_[i])], box);
+    slotRank.fill(-1);
+    boxRanks.clear();
+    std::array<int, 3> lastBlock{-1, -1, -1};
+    int lastRank = -1;
+    for (int jz = 0; jz < P; ++jz)
+      for (int jy = 0; jy < P; ++jy)
+        for (int jx = 0; jx < P; ++jx) {
+          if (box.bc[0][jx] < 0 || box.bc[1][jy] < 0 || box.bc[2][jz] < 0) continue;
+          const std::array<int, 3> b{box.bc[0][jx], box.bc[1][jy], box.bc[2][jz]};
+          if (b != lastBlock) {
+            const auto id = domain_.neighbor(b, {0, 0, 0});
+            lastRank = id ? domain_.block(*id).rank : -1;
+            lastBlock = b;
+            if (lastRank >= 0 && std::find(boxRanks.begin(), boxRanks.end(), lastRank) == boxRanks.end())
+              boxRanks.push_back(lastRank);
+          }
+          if (lastRank >= 0) slotRank[std::size_t(jx + 4 * (jy + 4 * jz))] = lastRank;
+        }
+    // Nothing of it on this rank: it neither sends nor needs its slots.
+    if (std::find(boxRanks.begin(), boxRanks.end(), rank_) == boxRanks.end()) continue;
+    for (int k = 0; k < kSlots; ++k) {
+      const int r = slotRank[std::size_t(k)];
+      if (r < 0) continue;
+      const int flat = int(i) * kSlots + k;
+      if (r != rank_) recv[std::size_t(r)].push_back(flat);
+      else
+        for (int q : boxRanks)  // to every other rank in the box
+          if (q != rank_) send[std::size_t(q)].push_back(flat);
+    }
+  }
+  for (int q = 0; q < ranks; ++q)
+    if (!send[std::size_t(q)].empty() || !recv[std::size_t(q)].empty())
+      splitPeers_.push_back({q, std::move(send[std::size_t(q)]), std::move(recv[std::size_t(q)])});
+}
+
+void Stencils::exchangeSplitSlots(std::vector<double>& buf, int width) const {
+  if (splitPeers_.empty()) return;
+  const std::size_t w = std::size_t(width);
+  exchangeSend_.resize(splitPeers_.size());
+  exchangeRecv_.resize(splitPeers_.size());
+  std::vector<MPI_Request> requests;
+  requests.reserve(2 * splitPeers_.size());
+  for (std::size_t j = 0; j < splitPeers_.size(); ++j) {
+    const SplitPeer& peer = splitPeers_[j];
+    auto& in = exchangeRecv_[j];
+    in.resize(peer.recv.size() * w);
+    requests.emplace_back();
+    MPI_Irecv(in.data(), int(in.size()), MPI_DOUBLE, peer.rank, kSplitTag, domain_.comm(), &requests.back());
+  }
+  for (std::size_t j = 0; j < splitPeers_.size(); ++j) {
+    const SplitPeer& peer = splitPeers_[j];
+    auto& out = exchangeSend_[j];
+    out.resize(peer.send.size() * w);
+    for (std::size_t s = 0; s < peer.send.size(); ++s)
+      std::copy_n(&buf[std::size_t(peer.send[s]) * w], w, &out[s * w]);
+    requests.emplace_back();
+    MPI_Isend(out.data(), int(out.size()), MPI_DOUBLE, peer.rank, kSplitTag, domain_.comm(), &requests.back());
+  }
+  MPI_Waitall(int(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
+  for (std::size_t j = 0; j < splitPeers_.size(); ++j) {
+    const SplitPeer& peer = splitPeers_[j];
+    const auto& in = exchangeRecv_[j];
+    for (std::size_t s = 0; s < peer.recv.size(); ++s) std::copy_n(&in[s * w], w, &buf[std::size_t(peer.recv[s]) * w]);
   }
 }
 

@@ -112,6 +112,13 @@ class Stencils {
     return m.owner == rank_ || (m.split >= 0 && hasLocal_[p]);
   }
   const std::vector<int>& splitMarkers() const { return split_; }
+  // Completes a buffer of split markers' slot values (splitMarkers().size()
+  // x kSlots x width, slot-major; this rank's slots filled, the others
+  // zero) with the other ranks' slots, sent point to point by the ranks that
+  // hold them (each slot has one: the buffer is what a sum over ranks would
+  // give, with no global reduction over all split markers). Collective over
+  // the ranks that share split markers.
+  void exchangeSplitSlots(std::vector<double>& buf, int width) const;
   // Distinct local fluid cells touched by any stencil, block by block.
   const std::vector<Cell>& cells() const { return cells_; }
   const std::vector<Row>& rows() const { return rows_; }
@@ -237,6 +244,18 @@ class Stencils {
     bool hasLocal;
   };
   std::vector<GeneralRestencil> generalRestencil_;
+  // Per peer rank sharing split markers: the flat slot indices (split
+  // position x kSlots + slot) this rank sends it and those it receives,
+  // both in split and slot order (planned from the geometry after a build
+  // or restencil, so both sides list the same slots).
+  struct SplitPeer {
+    int rank;
+    std::vector<int> send, recv;
+  };
+  std::vector<SplitPeer> splitPeers_;
+  mutable std::vector<std::vector<double>> exchangeSend_, exchangeRecv_;
+  static constexpr int kSplitTag = 7301;
+  void planSplitExchange();
   template <bool AllRows>
   void spreadFast(const Marker& m, std::uint32_t rows, const std::array<double, 3>& dF, double scale);
   // A general marker's slots with compact index in [lo, hi).
