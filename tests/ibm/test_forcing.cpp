@@ -300,8 +300,10 @@ TEST(Forcing, CrossingMarkersEqualFreshBuild) {
               << ibm::toString(k) << ", move " << move;
         }
         // Move 0 crossed first (full rebuild, margin from then on); the later
-        // moves cross again but stay within one cell of it.
-        if (comm == MPI_COMM_SELF || c.layoutStaysOnAllRanks) {
+        // moves cross again but stay within one cell of it. (The second
+        // sheet is laid out for the rank face of two ranks; on more ranks
+        // its markers may change kind, which rebuilds: still bitwise above.)
+        if (comm == MPI_COMM_SELF || (c.layoutStaysOnAllRanks && domain.ranks() <= 2)) {
           for (int move = 1; move < 4; ++move) EXPECT_EQ(layouts[0], layouts[std::size_t(move)]) << ibm::toString(k);
         }
         // The second sheet has general (wall) markers, and split ones on two ranks.
