@@ -212,8 +212,6 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
     std::array<int, 16> rowBlock;
     std::array<std::ptrdiff_t, 16> rowCell;
     const bool fast = fastRows(box, types, rowBlock, rowCell);
-    const auto& bc = box.bc;
-    const auto& lc = box.lc;
     if (fast) {
       fastBlock_.resize(std::size_t(fastRows_) + 16);
       fastBase_.resize(std::size_t(fastRows_) + 16);
@@ -245,33 +243,16 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
     gCell_.resize(g + kSlots, 0);
     int first = -1;
     bool split = false;
-    std::array<int, 3> lastBlock{-1, -1, -1};
-    int gid = -1;
-    for (int jz = 0; jz < P; ++jz)
-      for (int jy = 0; jy < P; ++jy)
-        for (int jx = 0; jx < P; ++jx) {
-          if (bc[0][jx] < 0 || bc[1][jy] < 0 || bc[2][jz] < 0) continue;
-          const std::array<int, 3> b{bc[0][jx], bc[1][jy], bc[2][jz]};
-          if (b != lastBlock) {
-            const auto id = domain_.neighbor(b, {0, 0, 0});
-            gid = id ? *id : -1;
-            lastBlock = b;
-          }
-          if (gid < 0) continue;
-          const int rank = domain_.block(gid).rank;
-          if (first < 0) first = rank;
-          else if (rank != first) split = true;
-          if (rank != rank_) continue;
-          const int lb = localOf_[gid];
-          const auto idx = shape_.index(lc[0][jx], lc[1][jy], lc[2][jz]);
-          if (lbm::CellType(types[lb][idx]) != lbm::CellType::Fluid) continue;
-          const int k = jx + 4 * (jy + 4 * jz);
-          gBlock_[g + k] = lb;
-          gCell_[g + k] = idx;
-          gWeight_[g + k] = m.phi[jx] * (m.phi[4 + jy] * m.phi[8 + jz]);
-          hasLocal_[p] = 1;
-          marks(lb)[idx] = 1;
-        }
+    forSlots(box, [&](int k, int rank, int lb, std::ptrdiff_t idx) {
+      if (first < 0) first = rank;
+      else if (rank != first) split = true;
+      if (lb < 0 || lbm::CellType(types[lb][idx]) != lbm::CellType::Fluid) return;
+      gBlock_[g + k] = lb;
+      gCell_[g + k] = idx;
+      gWeight_[g + k] = m.phi[k & 3] * (m.phi[4 + ((k >> 2) & 3)] * m.phi[8 + (k >> 4)]);
+      hasLocal_[p] = 1;
+      marks(lb)[idx] = 1;
+    });
     m.owner = first;
     if (split) {
       m.split = int(split_.size());
@@ -485,7 +466,6 @@ void Stencils::planSplitExchange() {
   // Per split marker, the rank of each slot's block (-1: beyond a wall);
   // the same on every rank (geometry only), so each pair of ranks lists
   // the same slots in the same order.
-  const int P = points_;
   const auto count = static_cast<std::size_t>(ranks);
   std::vector<std::vector<int>> send(count), recv(count);
   std::array<int, kSlots> slotRank;
@@ -495,22 +475,10 @@ void Stencils::planSplitExchange() {
     boxOf(i0_[std::size_t(split_[i])], box);
     slotRank.fill(-1);
     boxRanks.clear();
-    std::array<int, 3> lastBlock{-1, -1, -1};
-    int lastRank = -1;
-    for (int jz = 0; jz < P; ++jz)
-      for (int jy = 0; jy < P; ++jy)
-        for (int jx = 0; jx < P; ++jx) {
-          if (box.bc[0][jx] < 0 || box.bc[1][jy] < 0 || box.bc[2][jz] < 0) continue;
-          const std::array<int, 3> b{box.bc[0][jx], box.bc[1][jy], box.bc[2][jz]};
-          if (b != lastBlock) {
-            const auto id = domain_.neighbor(b, {0, 0, 0});
-            lastRank = id ? domain_.block(*id).rank : -1;
-            lastBlock = b;
-            if (lastRank >= 0 && std::find(boxRanks.begin(), boxRanks.end(), lastRank) == boxRanks.end())
-              boxRanks.push_back(lastRank);
-          }
-          if (lastRank >= 0) slotRank[std::size_t(jx + 4 * (jy + 4 * jz))] = lastRank;
-        }
+    forSlots(box, [&](int k, int rank, int, std::ptrdiff_t) {
+      slotRank[std::size_t(k)] = rank;
+      if (std::find(boxRanks.begin(), boxRanks.end(), rank) == boxRanks.end()) boxRanks.push_back(rank);
+    });
     // Nothing of it on this rank: it neither sends nor needs its slots.
     if (std::find(boxRanks.begin(), boxRanks.end(), rank_) == boxRanks.end()) continue;
     for (int k = 0; k < kSlots; ++k) {
@@ -580,35 +548,22 @@ int Stencils::canRestencil(const std::vector<const std::uint8_t*>& types) {
       r.block.fill(-1);
       r.cell.fill(0);
       int first = -1;
-      bool split = false;
-      std::array<int, 3> lastBlock{-1, -1, -1};
-      int gid = -1;
-      for (int jz = 0; jz < P; ++jz)
-        for (int jy = 0; jy < P; ++jy)
-          for (int jx = 0; jx < P; ++jx) {
-            if (box.bc[0][jx] < 0 || box.bc[1][jy] < 0 || box.bc[2][jz] < 0) continue;
-            const std::array<int, 3> b{box.bc[0][jx], box.bc[1][jy], box.bc[2][jz]};
-            if (b != lastBlock) {
-              const auto id = domain_.neighbor(b, {0, 0, 0});
-              gid = id ? *id : -1;
-              lastBlock = b;
-            }
-            if (gid < 0) continue;
-            const int rank = domain_.block(gid).rank;
-            if (first < 0) first = rank;
-            else if (rank != first) split = true;
-            if (rank != rank_) continue;
-            const int lb = localOf_[gid];
-            const auto idx = shape_.index(box.lc[0][jx], box.lc[1][jy], box.lc[2][jz]);
-            if (lbm::CellType(types[lb][idx]) != lbm::CellType::Fluid) continue;
-            if (kernelCell_[lb].empty() || !kernelCell_[lb][std::size_t(idx)]) return 1;
-            const int k = jx + 4 * (jy + 4 * jz);
-            const std::ptrdiff_t row = std::ptrdiff_t(double(idx - lbm::BlockShape::kLead) * inv + half);
-            r.index[k] = rowBase_[lb][row] + int(idx);
-            r.block[k] = lb;
-            r.cell[k] = idx;
-            r.hasLocal = true;
-          }
+      bool split = false, outside = false;
+      forSlots(box, [&](int k, int rank, int lb, std::ptrdiff_t idx) {
+        if (first < 0) first = rank;
+        else if (rank != first) split = true;
+        if (lb < 0 || lbm::CellType(types[lb][idx]) != lbm::CellType::Fluid) return;
+        if (kernelCell_[lb].empty() || !kernelCell_[lb][std::size_t(idx)]) {
+          outside = true;
+          return;
+        }
+        const std::ptrdiff_t row = std::ptrdiff_t(double(idx - lbm::BlockShape::kLead) * inv + half);
+        r.index[std::size_t(k)] = rowBase_[lb][row] + int(idx);
+        r.block[std::size_t(k)] = lb;
+        r.cell[std::size_t(k)] = idx;
+        r.hasLocal = true;
+      });
+      if (outside) return 1;
       if (split != (m.split >= 0)) return 2;
       // A split marker's owner is the lowest rank with fluid in its box: it
       // stays if it keeps fluid there and no lower rank gains some (each

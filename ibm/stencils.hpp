@@ -213,6 +213,31 @@ class Stencils {
     std::array<std::array<int, 4>, 3> bc, lc;
   };
   void boxOf(const std::array<long, 3>& i0, Box& box) const;
+  // visit(k, rank, lb, idx) for each slot k = jx + 4 (jy + 4 jz) of the
+  // box's P^3 kernel cells inside the domain, in slot order: the rank of its
+  // block and, on this rank, the local block and cell (else lb = -1).
+  template <class Visit>
+  void forSlots(const Box& box, Visit&& visit) const {
+    const int P = points_;
+    std::array<int, 3> lastBlock{-1, -1, -1};
+    int gid = -1, rank = -1, lb = -1;
+    for (int jz = 0; jz < P; ++jz)
+      for (int jy = 0; jy < P; ++jy)
+        for (int jx = 0; jx < P; ++jx) {
+          if (box.bc[0][jx] < 0 || box.bc[1][jy] < 0 || box.bc[2][jz] < 0) continue;
+          const std::array<int, 3> b{box.bc[0][jx], box.bc[1][jy], box.bc[2][jz]};
+          if (b != lastBlock) {  // consecutive slots mostly share a block
+            const auto id = domain_.neighbor(b, {0, 0, 0});
+            gid = id ? *id : -1;
+            lastBlock = b;
+            rank = gid >= 0 ? domain_.block(gid).rank : -1;
+            lb = rank == rank_ ? localOf_[gid] : -1;
+          }
+          if (gid < 0) continue;
+          const std::ptrdiff_t idx = lb >= 0 ? shape_.index(box.lc[0][jx], box.lc[1][jy], box.lc[2][jz]) : 0;
+          visit(jx + 4 * (jy + 4 * jz), rank, lb, idx);
+        }
+  }
   // Whether the box is a fast stencil here (its rows' local blocks and cells).
   bool fastRows(const Box& box, const std::vector<const std::uint8_t*>& types, std::array<int, 16>& rowBlock,
                 std::array<std::ptrdiff_t, 16>& rowCell) const;
