@@ -137,6 +137,10 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
   // markers, a crossing general or split marker: a margin would not help).
   // The same on every rank (ranks must agree on collectives).
   mode = 0;
+  // A rank whose boxes stay has nothing to restencil, even if another
+  // rank's mode makes this a restencil step (no entries left from before).
+  restencil_.clear();
+  generalRestencil_.clear();
   const bool sameMarkers = built_ && types == lastTypes_ && i0_.size() == lastI0_.size();
   if (!sameMarkers) mode = 4;
   else if (i0_ != lastI0_) mode = 2 + canRestencil(types);
