@@ -154,6 +154,11 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
         m.phi[4 * a + j] = j < P ? kernel_(points[p][a] - 0.5 - double(i0_[p][a] + j)) : 0.0;
   };
   if (mode <= 2) {
+    // Only a split marker that moved to another box can hold other slots
+    // of each rank (the same answer on every rank: the boxes are global).
+    bool splitMoved = false;
+    if (mode == 2)
+      for (int p : split_) splitMoved = splitMoved || i0_[std::size_t(p)] != lastI0_[std::size_t(p)];
     if (mode == 2) {
       for (const auto& r : restencil_) markers_[std::size_t(r.marker)].row = r.row;
       for (const auto& r : generalRestencil_) {
@@ -178,7 +183,7 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
         if (gIndex_[g + k] >= 0) gWeight_[g + k] = m.phi[k & 3] * (m.phi[4 + ((k >> 2) & 3)] * m.phi[8 + (k >> 4)]);
     }
     lastPoints_ = points;
-    if (mode == 2) planSplitExchange();  // restencilled split markers may hold other slots of each rank
+    if (splitMoved) planSplitExchange();
     return true;
   }
 
