@@ -14,6 +14,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -172,13 +173,22 @@ TEST(Bench, ForcingAgainstFluidStep) {
     return;
   }
   double bestUnforced = 1e9;
-  double best = 1e9, bestHooked = 1e9, bestInHook = 1e9, bestIb = 1e9, bestIbPlain = 1e9, bestMoving = 1e9,
+  double best = 1e9, bestHooked = 1e9, bestIb = 1e9, bestIbPlain = 1e9, bestMoving = 1e9,
          bestCrossing = 1e9, bestIbSlip = 1e9, bestMovingMargin = 1e9, bestLeaving = 1e9, bestFresh = 1e9,
          bestFresh2 = 1e9;  // rebuilt: 1x and 4x the markers
   // No body force here, so withdrawing the last IB force replaces the
   // clearForces() sweep (ibm/forcing.hpp).
   // deferred: the write-back waits for the next (hooked) step.
+  // The hooked step after an IB timing does that IB's deferred write-back
+  // (and takes the moments for the next one), so its time in the hooks
+  // belongs to that IB: hookAfter[&bestTime], best of the repetitions.
+  // (Before, the least time in any hooked step was counted, and that came
+  // from a step with no write-back pending: about 0.4 ms of the fixed
+  // path's hooks went uncounted.)
+  std::map<const double*, double> hookAfter;
+  const double* lastIb = nullptr;
   auto timeIb = [&](ibm::Markers& m, double& bestTime, bool deferred) {
+    lastIb = &bestTime;
     const double t0 = seconds();
     if (deferred) forcing.reapplyDeferred(fluid, m);
     else forcing.reapply(fluid, m);  // withdraw(); apply(), fused
@@ -189,7 +199,11 @@ TEST(Bench, ForcingAgainstFluidStep) {
     if (hooked) hookedStep();
     else fluid.step();
     (hooked ? bestHooked : best) = std::min(hooked ? bestHooked : best, seconds() - t0);
-    if (hooked) bestInHook = std::min(bestInHook, inHook);
+    if (hooked && lastIb) {
+      double& h = hookAfter.try_emplace(lastIb, 1e9).first->second;
+      h = std::min(h, inHook);
+    }
+    lastIb = nullptr;
   };
   // Full rebuilds (binning, layout): a second forcing alternating between
   // the two marker sets, its force withdrawn again at once.
@@ -264,9 +278,13 @@ TEST(Bench, ForcingAgainstFluidStep) {
       EXPECT_NE(before, forcing.stencils().layout()) << "leaving the margin rebuilds";
     }
   }
-  // What the hook adds to the step: the larger of the time in its calls and
-  // the difference of the best step times, against the faster step.
-  const double hook = std::max(bestInHook, bestHooked - best);
+  // What the hooks add to the step after an IB: the larger of the time in
+  // their calls in that step and the difference of the best step times,
+  // against the faster step. "With the slip measured" is flushed before a
+  // plain step; its write-back is the fixed path's.
+  auto hookOf = [&](const double& ib) { return std::max(hookAfter.at(&ib), bestHooked - best); };
+  const double hook = hookOf(bestIb), hookMoving = hookOf(bestMoving), hookCrossing = hookOf(bestCrossing),
+               hookMargin = hookOf(bestMovingMargin), hookLeaving = hookOf(bestLeaving);
   const double plainStep = best;
   best = std::min(best, bestHooked);
   int rank = 0;
@@ -281,11 +299,12 @@ TEST(Bench, ForcingAgainstFluidStep) {
                 "%.2f ms = %.1f %%, leaving the margin (full rebuild) %.2f ms = %.1f %%; "
                 "rebuilt %.2f ms, %d markers %.2f ms (x%.2f for x4 markers)\n",
                 domain.allocatedCells(), markers.size(), ibm::toString(*kernel), 1e3 * plainStep, 1e3 * bestHooked,
-                1e3 * bestInHook, 1e3 * (bestIb + hook), 100 * (bestIb + hook) / best, 1e3 * (bestMoving + hook),
-                100 * (bestMoving + hook) / best, 1e3 * (bestIbSlip + hook), 100 * (bestIbSlip + hook) / best,
-                1e3 * bestIbPlain, 100 * bestIbPlain / best, 1e3 * (bestCrossing + hook),
-                100 * (bestCrossing + hook) / best, 1e3 * (bestMovingMargin + hook),
-                100 * (bestMovingMargin + hook) / best, 1e3 * (bestLeaving + hook), 100 * (bestLeaving + hook) / best,
+                1e3 * hookAfter.at(&bestIb), 1e3 * (bestIb + hook), 100 * (bestIb + hook) / best,
+                1e3 * (bestMoving + hookMoving), 100 * (bestMoving + hookMoving) / best, 1e3 * (bestIbSlip + hook),
+                100 * (bestIbSlip + hook) / best, 1e3 * bestIbPlain, 100 * bestIbPlain / best,
+                1e3 * (bestCrossing + hookCrossing), 100 * (bestCrossing + hookCrossing) / best,
+                1e3 * (bestMovingMargin + hookMargin), 100 * (bestMovingMargin + hookMargin) / best,
+                1e3 * (bestLeaving + hookLeaving), 100 * (bestLeaving + hookLeaving) / best,
                 1e3 * bestFresh, twice.size(), 1e3 * bestFresh2, bestFresh2 / bestFresh);
   // Against a fluid step with no force arrays: the forced kernel on the
   // touched blocks counted as IB cost as well.
@@ -296,7 +315,7 @@ TEST(Bench, ForcingAgainstFluidStep) {
                 1e3 * bestUnforced, 1e3 * forcedKernel, 1e3 * (bestIb + hook + forcedKernel),
                 100 * (bestIb + hook + forcedKernel) / bestUnforced);
   RecordProperty("ib_fraction_of_unforced_step", std::to_string((bestIb + hook + forcedKernel) / bestUnforced));
-  RecordProperty("ib_fraction", std::to_string((bestMoving + hook) / best));
+  RecordProperty("ib_fraction", std::to_string((bestMoving + hookMoving) / best));
   // Issue 5 asks at most 10 % of a fluid step; reported, not asserted: the
   // measured ratio is above it (see ibm/README). Binning must stay linear:
   // 4x the markers within 6x the time (the larger set also leaves cache).
