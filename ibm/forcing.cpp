@@ -6,6 +6,8 @@
 
 #include <array>
 #include <cmath>
+#include <cstdint>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 #include <string>
@@ -89,6 +91,30 @@ std::array<double, 3> eulerianSum(const Stencils& stencils) {
   for (const auto& p : part)
     for (int d = 0; d < 3; ++d) sum[d] += p[d];
   return sum;
+}
+
+// dst[0, len) = src converted (a row of the write-back).
+template <class Real>
+void copyRow(Real* dst, const double* src, int len) {
+  int x = 0;
+  if constexpr (sizeof(Real) == sizeof(double))
+    for (; x + 4 <= len; x += 4) simd::store(dst + x, simd::load(src + x));
+  for (; x < len; ++x) dst[x] = Real(src[x]);
+}
+
+// Whether every value is +0 (all bits clear: adding it to a sum that is
+// not -0 changes nothing).
+template <class Real>
+bool allPositiveZero(const std::vector<std::array<Real, 3>>& v) {
+  static_assert(sizeof(std::array<Real, 3>) % sizeof(std::uint32_t) == 0);
+  const std::size_t words = v.size() * sizeof(v[0]) / sizeof(std::uint32_t);
+  std::uint32_t bits = 0;
+  for (std::size_t i = 0; i < words; ++i) {
+    std::uint32_t w;
+    std::memcpy(&w, reinterpret_cast<const char*>(v.data()) + i * sizeof w, sizeof w);
+    bits |= w;
+  }
+  return bits == 0;
 }
 
 }  // namespace
@@ -183,6 +209,8 @@ void Forcing<L, Real>::loadMoments(lbm::Fluid<L, Real>& fluid, bool restored) {
       if (!restored) {
         const Real* F = b.force.empty() ? nullptr : b.force.data() + row.index;
         rowFinish<Real, 1>(row.length, rx, ry, rz, rr, r2, F, n);
+      } else if (savedZero_) {
+        rowFinish<Real, 1>(row.length, rx, ry, rz, rr, r2, nullptr, n);  // (+0 added to j changes no sum)
       } else if (row.last - row.first == row.length) {
         rowFinish<Real, 3>(row.length, rx, ry, rz, rr, r2, saved_[row.first].data(), 1);
       } else {
@@ -254,6 +282,12 @@ void Forcing<L, Real>::writeBack(lbm::Fluid<L, Real>& fluid, int first, int last
       fluid, stencils_,
       [&](Real* f0, Real* f1, Real* f2, const Stencils::Row& row) {
         const double *gx = fx + row.compact, *gy = fy + row.compact, *gz = fz + row.compact;
+        if (savedZero_) {  // +0 + g is g
+          copyRow(f0, gx, row.length);
+          copyRow(f1, gy, row.length);
+          copyRow(f2, gz, row.length);
+          return;
+        }
         const std::array<Real, 3>* sv = saved_.data() + row.first;
         for (int x = 0; x < row.length; ++x) {
           f0[x] = sv[x][0] + Real(gx[x]);
@@ -614,25 +648,9 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
     // The blocks get saved_ + the IB force while the next step sweeps them
     // (stepHooks).
     pending_ = true;
-  } else if (restored)
-    forTouchedForces(
-        fluid, stencils_,
-        [&](Real* f0, Real* f1, Real* f2, const Stencils::Row& row) {
-          const double *gx = fx + row.compact, *gy = fy + row.compact, *gz = fz + row.compact;
-          const std::array<Real, 3>* sv = saved_.data() + row.first;
-          for (int x = 0; x < row.length; ++x) {
-            f0[x] = sv[x][0] + Real(gx[x]);
-            f1[x] = sv[x][1] + Real(gy[x]);
-            f2[x] = sv[x][2] + Real(gz[x]);
-          }
-        },
-        [&](Real* F, std::ptrdiff_t idx, int i) {
-          const int k = touched[i].compact;
-          F[idx] = saved_[i][0] + Real(fx[k]);
-          F[cells + idx] = saved_[i][1] + Real(fy[k]);
-          F[2 * cells + idx] = saved_[i][2] + Real(fz[k]);
-        });
-  else
+  } else if (restored) {
+    writeBack(fluid, 0, int(stencils_.rows().size()));
+  } else {
     forTouchedForces(
         fluid, stencils_,
         [&](Real* f0, Real* f1, Real* f2, const Stencils::Row& row) {
@@ -652,6 +670,8 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
           F[cells + idx] += Real(fy[k]);
           F[2 * cells + idx] += Real(fz[k]);
         });
+    savedZero_ = allPositiveZero(saved_);
+  }
   if (ranks > 1) MPI_Allreduce(local.data(), rep.eulerianForce.data(), 3, MPI_DOUBLE, MPI_SUM, comm);
   else rep.eulerianForce = local;
   return rep;

@@ -152,6 +152,10 @@ class Forcing {
   std::vector<double> first_, result_, splitBuf_, gather_, W_, rhoM_, scale_;
   std::vector<std::array<double, 3>> uM_, force_, dF_;  // dF_: this iteration's force change per marker
   std::vector<std::array<Real, 3>> saved_;  // force before the last apply, per stencils_.cells()
+  // saved_ is all +0 (no body force on the touched cells): the write-back
+  // copies the IB force, and u* adds no saved force (half the cold data the
+  // write-back in the step reads).
+  bool savedZero_ = false;
   bool withdrawable_ = false;
   bool measureSlip_ = true;
   bool pending_ = false;  // a deferred write-back waits for the next step (or flush)

@@ -12,6 +12,8 @@
 #include <cmath>
 #include <cstring>
 #include <map>
+#include <string>
+#include <utility>
 
 using namespace velarium;
 using L = lbm::D3Q19;
@@ -323,19 +325,19 @@ TEST(Forcing, CrossingMarkersEqualFreshBuild) {
 // and so does reapply() (the two fused) with markers at rest, moving within
 // their cells and entering new ones; so do the force arrays. Every kernel;
 // a second plate, normal to x, leaves gaps in the x rows it shares with the
-// tilted one.
+// tilted one. With no body force too (the write-back then copies the IB force).
 TEST(Forcing, WithdrawEqualsClearAndReAdd) {
   lbm::Domain domain(kSpec, MPI_COMM_WORLD);
   enum Mode { Clear, Withdraw, Reapply };
   const ibm::Surface surface = tiltedPlateAndCrossPlate(13.6);
   std::vector<std::vector<double>> cellForces;
   ibm::KernelType kernel = ibm::KernelType::Peskin4;
+  double g = 1e-5;
   auto history = [&](Mode mode) {
     lbm::Fluid<L, double> fluid(domain, {}, channel());
     initFlow(fluid);
     ibm::Forcing<L, double> forcing(domain, {kernel, 3});
     ibm::Markers markers(surface, 0.7);
-    const double g = 1e-5;
     auto addBody = [&] {
       for (std::size_t lb = 0; lb < fluid.blocks().size(); ++lb) {
         double* F = fluid.force(int(lb));
@@ -370,9 +372,12 @@ TEST(Forcing, WithdrawEqualsClearAndReAdd) {
     cellForces.push_back(F);
     return out;
   };
-  for (auto k : {ibm::KernelType::Peskin4, ibm::KernelType::Roma3, ibm::KernelType::Linear2, ibm::KernelType::Cosine4}) {
-    SCOPED_TRACE(ibm::toString(k));
+  for (auto [k, body] : {std::pair{ibm::KernelType::Peskin4, 1e-5}, {ibm::KernelType::Roma3, 1e-5},
+                         {ibm::KernelType::Linear2, 1e-5}, {ibm::KernelType::Cosine4, 1e-5},
+                         {ibm::KernelType::Peskin4, 0.0}}) {
+    SCOPED_TRACE(std::string(ibm::toString(k)) + ", body force " + std::to_string(body));
     kernel = k;
+    g = body;
     cellForces.clear();
     const auto a = history(Withdraw), b = history(Clear), c = history(Reapply);
     ASSERT_EQ(a.size(), b.size());
@@ -390,12 +395,13 @@ TEST(Forcing, WithdrawEqualsClearAndReAdd) {
 // bitwise the forcing after a plain step, with markers at rest, moving
 // within their cells and entering new ones, on 1 and 2 threads (and ranks,
 // when run on two), for a wide and a narrow kernel; so are the flow and the
-// force arrays, also after flush().
+// force arrays, also after flush(); with a body force and without one.
 TEST(Forcing, MomentsHookChangesNothing) {
   lbm::Domain domain(kSpec, MPI_COMM_WORLD);
   const int saved = omp_get_max_threads();
   ibm::KernelType kernel = ibm::KernelType::Peskin4;
   long taken = 0;
+  double g = 1e-5;
   // The tilted plate's rows all touch block faces (read after the step); a
   // second plate, normal to x, has rows inside block 1 (x cells 10-13).
   const ibm::Surface surface = tiltedPlateAndCrossPlate(12.0);
@@ -408,7 +414,7 @@ TEST(Forcing, MomentsHookChangesNothing) {
     fluid.clearForces();
     for (std::size_t lb = 0; lb < fluid.blocks().size(); ++lb) {
       double* F = fluid.force(int(lb));
-      for (std::size_t i = 0; i < fluid.shape().cells; ++i) F[i] += 1e-5;
+      for (std::size_t i = 0; i < fluid.shape().cells; ++i) F[i] += g;
     }
     std::vector<std::array<double, 3>> out;
     for (int t = 0; t < 8; ++t) {
@@ -432,9 +438,11 @@ TEST(Forcing, MomentsHookChangesNothing) {
       pops.insert(pops.end(), fluid.force(int(lb)), fluid.force(int(lb)) + 3 * fluid.shape().cells);
     return out;
   };
-  for (auto k : {ibm::KernelType::Peskin4, ibm::KernelType::Roma3}) {
-    SCOPED_TRACE(ibm::toString(k));
+  for (auto [k, body] : {std::pair{ibm::KernelType::Peskin4, 1e-5}, {ibm::KernelType::Roma3, 1e-5},
+                         {ibm::KernelType::Peskin4, 0.0}}) {
+    SCOPED_TRACE(std::string(ibm::toString(k)) + ", body force " + std::to_string(body));
     kernel = k;
+    g = body;
     taken = 0;
     std::vector<double> pPlain, pOne, pTwo;
     const auto plain = history(false, 1, pPlain);
