@@ -62,7 +62,11 @@ TEST(Bench, ForcingAgainstFluidStep) {
   const char* kernelName = std::getenv("IBM_BENCH_KERNEL");
   const auto kernel = ibm::kernelFromString(kernelName ? kernelName : "peskin4");
   ASSERT_TRUE(kernel) << "IBM_BENCH_KERNEL: unknown kernel " << kernelName;
-  ibm::Forcing<L, double> forcing(domain, {*kernel, 3});
+  // IBM_BENCH_ITERATIONS=k: k forcing iterations instead of the 3
+  // (what the passes outside the iterations cost alone: k = 1).
+  const int iterations = std::getenv("IBM_BENCH_ITERATIONS") ? std::atoi(std::getenv("IBM_BENCH_ITERATIONS")) : 3;
+  ASSERT_GE(iterations, 1) << "IBM_BENCH_ITERATIONS must be >= 1";
+  ibm::Forcing<L, double> forcing(domain, {*kernel, iterations});
   ibm::Markers markers(ibm::plateX(48.3, 0, 96, 0, 96), 1.0);  // 9216 markers
   ibm::Markers twice(ibm::plateX(48.3, 0, 96, 0, 96), 0.5);    // 4 times as many
   const int reps = std::getenv("IBM_BENCH_REPS") ? std::atoi(std::getenv("IBM_BENCH_REPS")) : 6;
@@ -207,7 +211,7 @@ TEST(Bench, ForcingAgainstFluidStep) {
   };
   // Full rebuilds (binning, layout): a second forcing alternating between
   // the two marker sets, its force withdrawn again at once.
-  ibm::Forcing<L, double> rebuilt(domain, {*kernel, 3});
+  ibm::Forcing<L, double> rebuilt(domain, {*kernel, iterations});
   rebuilt.measureSlip(false);
   auto timeRebuilt = [&](ibm::Markers& m, double& bestTime) {
     const double t0 = seconds();
@@ -292,14 +296,14 @@ TEST(Bench, ForcingAgainstFluidStep) {
   if (rank == 0)
     std::printf("%ld cells, %d markers, %s: fluid step %.2f ms, with the forcing's hooks %.2f ms (in the hooks %.2f ms; "
                 "the IB share below is against the faster step); "
-                "IB (3 iterations, hooks included) fixed %.2f ms = %.1f %%, moving within cells %.2f ms = %.1f %%; "
+                "IB (iterations: %d, hooks included) fixed %.2f ms = %.1f %%, moving within cells %.2f ms = %.1f %%; "
                 "fixed with the slip measured %.2f ms = %.1f %%; "
                 "fixed after a plain step (no hooks) %.2f ms = %.1f %%; "
                 "crossing cells (restencil) %.2f ms = %.1f %%, moving within cells after crossing (margin layout) "
                 "%.2f ms = %.1f %%, leaving the margin (full rebuild) %.2f ms = %.1f %%; "
                 "rebuilt %.2f ms, %d markers %.2f ms (x%.2f for x4 markers)\n",
                 domain.allocatedCells(), markers.size(), ibm::toString(*kernel), 1e3 * plainStep, 1e3 * bestHooked,
-                1e3 * hookAfter.at(&bestIb), 1e3 * (bestIb + hook), 100 * (bestIb + hook) / best,
+                1e3 * hookAfter.at(&bestIb), iterations, 1e3 * (bestIb + hook), 100 * (bestIb + hook) / best,
                 1e3 * (bestMoving + hookMoving), 100 * (bestMoving + hookMoving) / best, 1e3 * (bestIbSlip + hook),
                 100 * (bestIbSlip + hook) / best, 1e3 * bestIbPlain, 100 * bestIbPlain / best,
                 1e3 * (bestCrossing + hookCrossing), 100 * (bestCrossing + hookCrossing) / best,
