@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <omp.h>
 
+#include <algorithm>
 #include <ctime>
 #include <cstdio>
 #include <cstdint>
@@ -79,11 +80,14 @@ TEST(Bench, ForcingAgainstFluidStep) {
   // write-back of reapplyDeferred() just before each plane's kernel, and the
   // moments of the touched cells while their planes are in cache.
   // inHook: the wall time spent in the hooks' calls of the last hooked step
-  // (two clock reads per call, about 0.1 ms in all, counted in).
+  // (two clock reads per call, about 0.1 ms in all, counted in), per thread
+  // (the threads sweeping planes call them at once), the largest: what the
+  // hooks add to the step's wall time.
   double inHook = 0;
+  std::vector<double> inHookOf(static_cast<std::size_t>(omp_get_max_threads()));
   auto hookedStep = [&] {
     auto hooks = forcing.stepHooks(fluid);
-    inHook = 0;
+    std::fill(inHookOf.begin(), inHookOf.end(), 0.0);
     auto timed = [&](const std::function<void(int, int)>& hook) -> std::function<void(int, int)> {
       if (!hook) return {};
       return [&, hook](int lb, int z) {
@@ -91,12 +95,13 @@ TEST(Bench, ForcingAgainstFluidStep) {
         clock_gettime(CLOCK_MONOTONIC, &a);
         hook(lb, z);
         clock_gettime(CLOCK_MONOTONIC, &b);
-        inHook += double(b.tv_sec - a.tv_sec) + 1e-9 * double(b.tv_nsec - a.tv_nsec);
+        inHookOf[std::size_t(omp_get_thread_num())] += double(b.tv_sec - a.tv_sec) + 1e-9 * double(b.tv_nsec - a.tv_nsec);
       };
     };
     hooks.beforePlane = timed(hooks.beforePlane);
     hooks.afterSwept = timed(hooks.afterSwept);
     fluid.step(hooks);
+    inHook = *std::max_element(inHookOf.begin(), inHookOf.end());
   };
   // IBM_BENCH_CHECK=1: a hash of the marker forces of a few steps (at rest,
   // moving, entering new cells; both parities) to compare two builds bitwise
