@@ -364,29 +364,21 @@ void Forcing<L, Real>::interpolate(const std::array<Field, C>& fields, std::vect
   constexpr int N = C + (Weight ? 1 : 0);  // sums per marker
   const int np = stencils_.points();
   out.resize(std::size_t(np) * N);
-  // Markers two at a time where both are fast (see Stencils::sumPair).
   auto alone = [&](int p) { return stencils_.computes(p) && stencils_.marker(p).split < 0; };
 #pragma omp parallel for schedule(static)
-  for (int pp = 0; pp < (np + 1) / 2; ++pp) {
-    const int p = 2 * pp, q = p + 1;
-    if (q < np && alone(p) && alone(q) && stencils_.fast(p) && stencils_.fast(q)) {
-      stencils_.sumPair<C, Weight>(p, q, fields, &out[std::size_t(p) * N], &out[std::size_t(q) * N]);
-      continue;
-    }
+  for (int p = 0; p < np; ++p)
     if (alone(p)) stencils_.sum<C, Weight>(p, fields, &out[std::size_t(p) * N]);
-    if (q < np && alone(q)) stencils_.sum<C, Weight>(q, fields, &out[std::size_t(q) * N]);
-  }
-  // Split markers: slot products reduced one by one, then summed in the
-  // canonical order (see stencils.hpp); only their slots travel.
+  // Split markers: this rank's parts of their sums, completed by the other
+  // ranks' (see Stencils::splitParts), then added up in the canonical tree.
   const auto& split = stencils_.splitMarkers();
   if (split.empty()) return;
   const std::size_t per = std::size_t(Stencils::kSlots) * N;
   splitBuf_.assign(split.size() * per, 0.0);
   for (std::size_t i = 0; i < split.size(); ++i)
-    if (stencils_.computes(split[i])) stencils_.slotProducts<C, Weight>(split[i], fields, &splitBuf_[i * per]);
+    if (stencils_.computes(split[i])) stencils_.splitParts<C, Weight>(split[i], fields, &splitBuf_[i * per]);
   stencils_.exchangeSplitSlots(splitBuf_, N);
   for (std::size_t i = 0; i < split.size(); ++i)
-    Stencils::canonicalSum<N>(&splitBuf_[i * per], &out[std::size_t(split[i]) * N]);
+    stencils_.splitSum<N>(int(i), &splitBuf_[i * per], &out[std::size_t(split[i]) * N]);
 }
 
 template <class L, class Real>
@@ -395,24 +387,17 @@ void Forcing<L, Real>::interpolateVelocity(std::vector<double>& out, MPI_Comm co
   out.resize(std::size_t(np) * 3);
   auto alone = [&](int p) { return stencils_.computes(p) && stencils_.marker(p).split < 0; };
 #pragma omp parallel for schedule(static)
-  for (int pp = 0; pp < (np + 1) / 2; ++pp) {
-    const int p = 2 * pp, q = p + 1;
-    if (q < np && alone(p) && alone(q) && stencils_.fast(p) && stencils_.fast(q)) {
-      stencils_.velocityPair(p, q, &out[std::size_t(p) * 3], &out[std::size_t(q) * 3]);
-      continue;
-    }
+  for (int p = 0; p < np; ++p)
     if (alone(p)) stencils_.velocity(p, &out[std::size_t(p) * 3]);
-    if (q < np && alone(q)) stencils_.velocity(q, &out[std::size_t(q) * 3]);
-  }
   const auto& split = stencils_.splitMarkers();
   if (split.empty()) return;
   const std::size_t per = std::size_t(Stencils::kSlots) * 3;
   splitBuf_.assign(split.size() * per, 0.0);
   for (std::size_t i = 0; i < split.size(); ++i)
-    if (stencils_.computes(split[i])) stencils_.velocitySlots(split[i], &splitBuf_[i * per]);
+    if (stencils_.computes(split[i])) stencils_.velocityParts(split[i], &splitBuf_[i * per]);
   stencils_.exchangeSplitSlots(splitBuf_, 3);
   for (std::size_t i = 0; i < split.size(); ++i)
-    Stencils::canonicalSum<3>(&splitBuf_[i * per], &out[std::size_t(split[i]) * 3]);
+    stencils_.splitSum<3>(int(i), &splitBuf_[i * per], &out[std::size_t(split[i]) * 3]);
 }
 
 template <class L, class Real>

@@ -24,8 +24,8 @@
 // Cost: the stencils (stencils.hpp) are built once per step (kept while the
 // markers stay put), the moments of the touched cells are read once, and the
 // k iterations work on compact scratch fields with 4-wide row strips. Only
-// the slots of markers split over ranks travel through MPI per pass, plus one
-// gather of the marker forces at the end. Sums run over markers with OpenMP
+// the partial sums of markers split over ranks travel through MPI per pass,
+// plus one gather of the marker forces at the end. Sums run over markers with OpenMP
 // (one thread per marker, fixed order); spreads over threads that each own
 // a range of cells, every cell getting its terms in marker order.
 #include "ibm/kernels/kernel.hpp"

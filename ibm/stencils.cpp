@@ -469,16 +469,30 @@ void Stencils::markMargin(const std::array<long, 3>& i0, const std::array<long, 
 
 void Stencils::planSplitExchange() {
   splitPeers_.clear();
+  splitTree_.assign(split_.size(), SplitTree{});
   int ranks = 1;
   MPI_Comm_size(domain_.comm(), &ranks);
   if (ranks == 1 || split_.empty()) return;
   // Per split marker, the rank of each slot's block (-1: beyond a wall);
   // the same on every rank (geometry only), so each pair of ranks lists
-  // the same slots in the same order.
+  // the same positions in the same order. A node of the canonical tree
+  // (an x lane, a column (jx, jz)) whose slots lie on one rank travels as
+  // its sum, from that rank; in a shared column each slot travels.
   const auto count = static_cast<std::size_t>(ranks);
   std::vector<std::vector<int>> send(count), recv(count);
   std::array<int, kSlots> slotRank;
   std::vector<int> boxRanks;
+  constexpr int kMixed = -2;
+  auto holder = [&](int k0, int step, int n) {  // one rank, -1 (no slot), or kMixed
+    int h = -1;
+    for (int j = 0; j < n; ++j) {
+      const int r = slotRank[std::size_t(k0 + j * step)];
+      if (r < 0) continue;
+      if (h >= 0 && r != h) return kMixed;
+      h = r;
+    }
+    return h;
+  };
   for (std::size_t i = 0; i < split_.size(); ++i) {
     Box box;
     boxOf(i0_[std::size_t(split_[i])], box);
@@ -488,11 +502,41 @@ void Stencils::planSplitExchange() {
       slotRank[std::size_t(k)] = rank;
       if (std::find(boxRanks.begin(), boxRanks.end(), rank) == boxRanks.end()) boxRanks.push_back(rank);
     });
-    // Nothing of it on this rank: it neither sends nor needs its slots.
+    SplitTree& t = splitTree_[i];
+    // (position, rank holding it) of this marker's travelling values.
+    std::vector<std::pair<int, int>> positions;
+    for (int jx = 0; jx < 4; ++jx) {
+      int lane = -1;  // the lane's holder over its columns
+      std::array<int, 4> column;
+      for (int jz = 0; jz < 4; ++jz) {
+        column[std::size_t(jz)] = holder(jx + 16 * jz, 4, 4);
+        const int c = column[std::size_t(jz)];
+        if (c == kMixed || (c >= 0 && lane >= 0 && c != lane)) lane = kMixed;
+        else if (c >= 0 && lane != kMixed) lane = c;
+      }
+      if (lane >= 0) {
+        if (lane == rank_) t.mine |= 1u << jx;
+        positions.push_back({jx, lane});
+        continue;
+      }
+      if (lane == -1) continue;
+      t.mixed |= 1u << jx;
+      for (int jz = 0; jz < 4; ++jz) {
+        const int c = column[std::size_t(jz)], bit = 4 + jx + 4 * jz, k0 = jx + 16 * jz;
+        if (c >= 0) {
+          if (c == rank_) t.mine |= 1u << bit;
+          positions.push_back({k0, c});
+        } else if (c == kMixed) {
+          t.mixed |= 1u << bit;
+          for (int jy = 0; jy < 4; ++jy)
+            if (const int r = slotRank[std::size_t(k0 + 4 * jy)]; r >= 0) positions.push_back({k0 + 4 * jy, r});
+        }
+      }
+    }
+    // Nothing of it on this rank: it neither sends nor needs its values.
     if (std::find(boxRanks.begin(), boxRanks.end(), rank_) == boxRanks.end()) continue;
-    for (int k = 0; k < kSlots; ++k) {
-      const int r = slotRank[std::size_t(k)];
-      if (r < 0) continue;
+    std::sort(positions.begin(), positions.end());  // slot order on both sides
+    for (const auto& [k, r] : positions) {
       const int flat = int(i) * kSlots + k;
       if (r != rank_) recv[std::size_t(r)].push_back(flat);
       else

@@ -9,9 +9,10 @@
 // Every stencil is a 4 x 4 x 4 box of cells (narrower kernels get zero
 // weights in the padding; a fast one has only its P x P kernel rows, padded
 // to 4 cells in x). A slot weight is phi_x * (phi_y * phi_z), and
-// every weighted sum over a stencil runs in one canonical order: one partial
-// sum per x lane over (z, y), then (lane0 + lane1) + (lane2 + lane3). Three
-// kinds of marker share that order, so they agree bitwise:
+// every weighted sum over a stencil is one canonical tree of pairs
+// (treeSum): over jy within each (jx, jz) column, then over jz, then over
+// the x lanes, empty slots +0. Three kinds of marker evaluate that tree, so
+// they agree bitwise:
 //  - fast: each x row of the box (of the kernel's P x P rows) lies inside one local block's interior
 //    (the 16 rows may be in different local blocks: a plate crossing block
 //    faces in y or z stays fast) and its kernel cells are all fluid; only
@@ -21,9 +22,12 @@
 //    and cell references, the slots of other ranks' or non-fluid cells
 //    empty (adding zero is exact);
 //  - split (a general marker whose box touches fluid blocks of more than one
-//    rank): the per-slot products are reduced across ranks one by one (each
-//    entry has a single non-zero contributor, so MPI's order cannot matter)
-//    and then summed in the canonical order, so 1 and N ranks agree bitwise.
+//    rank): each rank sums the tree's nodes whose slots are all its own (an
+//    x lane, a column) and sends those sums, and its single slots in
+//    shared columns, to the other ranks of the box; each then finishes the
+//    same tree, so 1 and N ranks agree bitwise (a tree can be cut along any
+//    axis, where one chain per lane could not: a rank face across x or z
+//    sends 4 or 16 values per sum instead of the slots).
 // A marker is computed by one rank, its owner (the first rank met in slot
 // order), except split markers, which every rank holding part computes.
 #include "ibm/kernels/kernel.hpp"
@@ -139,31 +143,29 @@ class Stencils {
   const double* field(Field f) const { return fieldPtr(f); }
   std::size_t stride() const { return stride_; }  // values per field
 
-  // Canonical weighted sums of C fields over marker p's local slots;
-  // Weight: the sum of the weights first (out[0], then the C fields' sums in
-  // out[1..C]), as the weighted sum of a field of ones would be.
+  // Canonical weighted sums of C fields over marker p's local slots (the
+  // tree of treeSum: fast markers' rows and general markers' slots agree
+  // bitwise); Weight: the sum of the weights first (out[0], then the C
+  // fields' sums in out[1..C]), as the weighted sum of a field of ones would be.
   template <int C, bool Weight = false>
-  void sum(int p, const std::array<Field, C>& fields, double* out);
-  // Per-slot products (64 x (Weight + C), slot-major) of a split marker's
-  // local slots, zeros elsewhere; canonicalSum adds such a buffer in the
-  // canonical order.
-  template <int C, bool Weight = false>
-  void slotProducts(int p, const std::array<Field, C>& fields, double* out);
-  template <int C>
-  static void canonicalSum(const double* slots, double* out);
+  void sum(int p, const std::array<Field, C>& fields, double* out) const;
   // The velocity change by the force spread so far: weighted sums of
   // F / (2 rho) per slot (F{X,Y,Z} the force; u* itself is the first pass's
-  // sum of U{X,Y,Z}), the canonical sum and the per-slot products of a split
-  // marker.
+  // sum of U{X,Y,Z}).
   void velocity(int p, double* out) const;
-  void velocitySlots(int p, double* out) const;
-  // Two fast markers at once (sum and velocity of each bitwise as alone):
-  // a marker's sum is one chain of dependent adds per lane, so one marker
-  // at a time waited for the adds' latency; two chains overlap.
-  bool fast(int p) const { return markers_[p].general < 0; }
+  // A split marker's part of those sums on this rank (64 x (Weight + C),
+  // slot-major, into a zeroed buffer): the tree's nodes whose slots are
+  // all on this rank, summed here (an x lane's Z at slot jx, a column's Y
+  // at its jy = 0 slot), and its own slots in columns it shares.
+  // exchangeSplitSlots completes the buffer with the other ranks' parts,
+  // splitSum adds them up: the same tree, the same bits as on one rank,
+  // and only a few values travel when a rank face cuts the box in x or z.
   template <int C, bool Weight = false>
-  void sumPair(int p, int q, const std::array<Field, C>& fields, double* outP, double* outQ);
-  void velocityPair(int p, int q, double* outP, double* outQ) const;
+  void splitParts(int p, const std::array<Field, C>& fields, double* out) const;
+  void velocityParts(int p, double* out) const;
+  template <int N>
+  void splitSum(int split, const double* parts, double* out) const;
+  bool fast(int p) const { return markers_[p].general < 0; }
   // Adds (dF * scale) * w to F{X,Y,Z} in marker p's local slots (the
   // scaled force once per marker, not once per row).
   void spread(int p, const std::array<double, 3>& dF, double scale);
@@ -281,6 +283,20 @@ class Stencils {
   mutable std::vector<std::vector<double>> exchangeSend_, exchangeRecv_;
   static constexpr int kSplitTag = 7301;
   void planSplitExchange();
+  // Per split marker (position in split_): the tree's nodes whose slots
+  // lie on more than one rank (bit jx: x lane jx; bit 4 + jx + 4 jz: the
+  // column (jx, jz)), and those whose slots all lie on this rank.
+  struct SplitTree {
+    std::uint32_t mixed = 0, mine = 0;
+  };
+  std::vector<SplitTree> splitTree_;
+  static double pairs(double a, double b, double c, double d);
+  template <int N, class Leaf>
+  static void treeSum(Leaf&& leaf, double* out);
+  template <int Points, int N, class RowFn>
+  static void treeSumFast(RowFn&& row, double* out);
+  template <int N, class Leaf>
+  void splitPartsOf(int split, Leaf&& leaf, double* out) const;
   template <bool AllRows>
   void spreadFast(const Marker& m, std::uint32_t rows, const std::array<double, 3>& dF, double scale);
   // A general marker's slots with compact index in [lo, hi).
@@ -332,153 +348,206 @@ class Stencils {
 
 // ---- inline loops (the hot part of the forcing) ----
 
-template <int C, bool Weight>
-void Stencils::sum(int p, const std::array<Field, C>& fields, double* out) {
-  constexpr int W = Weight ? 1 : 0, N = C + W;
-  const Marker& m = markers_[p];
-  double acc[N][4] = {};
-  const double* phx = m.phi.data();
-  const double* phy = m.phi.data() + 4;
-  const double* phz = m.phi.data() + 8;
-  if (m.general < 0) {
-    // One x row of the box is one 4-wide vector; lane j holds lane j's
-    // partial sum, exactly as the scalar general path below.
-    const double* f[C];
-    for (int c = 0; c < C; ++c) f[c] = fieldPtr(fields[c]);
-    const simd::v4 px = simd::load(phx);
-    simd::v4 vacc[N];
-    for (int c = 0; c < N; ++c) vacc[c] = simd::v4{0, 0, 0, 0};
-    forRows([&](int jy, int jz) {
-      const double wyz = phy[jy] * phz[jz];
-      const simd::v4 w = px * wyz;
-      const int row = m.row[jy + 4 * jz];
-      if constexpr (Weight) vacc[0] += w;
-      for (int c = 0; c < C; ++c) vacc[W + c] += w * simd::load(f[c] + row);
-    });
-    for (int c = 0; c < N; ++c)
-      for (int j = 0; j < 4; ++j) acc[c][j] = vacc[c][j];
-  } else {
-    const std::size_t g = std::size_t(m.general) * kSlots;
-    for (int k = 0; k < kSlots; ++k) {
-      const int i = gIndex_[g + k];
-      if (i < 0) continue;
-      const double w = gWeight_[g + k];
-      if constexpr (Weight) acc[0][k & 3] += w;
-      for (int c = 0; c < C; ++c) acc[W + c][k & 3] += w * fieldPtr(fields[c])[i];
+// The canonical tree over a stencil's 64 slot values v(k), k = jx + 4 (jy +
+// 4 jz): Y(jx, jz) = (v(jy 0) + v(1)) + (v(2) + v(3)), then Z(jx) the same
+// over jz of the Y, then (Z(0) + Z(1)) + (Z(2) + Z(3)).
+inline double Stencils::pairs(double a, double b, double c, double d) { return (a + b) + (c + d); }
+
+template <int N, class Leaf>
+void Stencils::treeSum(Leaf&& leaf, double* out) {
+  double Z[N][4];
+  for (int jx = 0; jx < 4; ++jx) {
+    double Y[N][4];
+    for (int jz = 0; jz < 4; ++jz) {
+      double l[4][N];
+      for (int jy = 0; jy < 4; ++jy) leaf(jx + 4 * (jy + 4 * jz), l[jy]);
+      for (int n = 0; n < N; ++n) Y[n][jz] = pairs(l[0][n], l[1][n], l[2][n], l[3][n]);
     }
+    for (int n = 0; n < N; ++n) Z[n][jx] = pairs(Y[n][0], Y[n][1], Y[n][2], Y[n][3]);
   }
-  for (int c = 0; c < N; ++c) out[c] = (acc[c][0] + acc[c][1]) + (acc[c][2] + acc[c][3]);
+  for (int n = 0; n < N; ++n) out[n] = pairs(Z[n][0], Z[n][1], Z[n][2], Z[n][3]);
+}
+
+template <int Points, int N, class RowFn>
+void Stencils::treeSumFast(RowFn&& row, double* out) {
+  constexpr int P = Points;
+  // One x row (jy, jz) is one 4-wide vector, its lanes the four jx: the
+  // same tree as treeSum, the x level last. Rows beyond a narrow kernel's
+  // P are +0, as a general marker's empty slots.
+  const simd::v4 zero = {0, 0, 0, 0};
+  auto rowOr0 = [&](int jy, int jz, simd::v4* r) __attribute__((always_inline)) {
+    if (jy < P && jz < P) row(jy, jz, r);
+    else
+      for (int n = 0; n < N; ++n) r[n] = zero;
+  };
+  // Each pair summed as soon as both halves exist (few vectors live: with
+  // all 16 rows of 5 sums at once the registers spilled).
+  auto column = [&](int jz, simd::v4* y) __attribute__((always_inline)) {
+    simd::v4 a[N], b[N];
+    rowOr0(0, jz, a);
+    rowOr0(1, jz, b);
+    for (int n = 0; n < N; ++n) a[n] += b[n];
+    simd::v4 c[N];
+    rowOr0(2, jz, b);
+    rowOr0(3, jz, c);
+    for (int n = 0; n < N; ++n) y[n] = a[n] + (b[n] + c[n]);
+  };
+  simd::v4 A[N], B[N], y[N];
+  column(0, A);
+  column(1, y);
+  for (int n = 0; n < N; ++n) A[n] += y[n];
+  column(2, B);
+  column(3, y);
+  for (int n = 0; n < N; ++n) {
+    const simd::v4 Z = A[n] + (B[n] + y[n]);
+    out[n] = pairs(Z[0], Z[1], Z[2], Z[3]);
+  }
 }
 
 template <int C, bool Weight>
-void Stencils::slotProducts(int p, const std::array<Field, C>& fields, double* out) {
+void Stencils::sum(int p, const std::array<Field, C>& fields, double* out) const {
   constexpr int W = Weight ? 1 : 0, N = C + W;
   const Marker& m = markers_[p];
-  const std::size_t g = std::size_t(m.general) * kSlots;
-  for (int k = 0; k < kSlots; ++k) {
-    const int i = gIndex_[g + k];
-    if constexpr (Weight) out[k * N] = i < 0 ? 0.0 : gWeight_[g + k];
-    for (int c = 0; c < C; ++c) out[k * N + W + c] = i < 0 ? 0.0 : gWeight_[g + k] * fieldPtr(fields[c])[i];
+  const double* f[C];
+  for (int c = 0; c < C; ++c) f[c] = fieldPtr(fields[c]);
+  if (m.general < 0) {
+    const simd::v4 px = simd::load(m.phi.data());
+    auto row = [&](int jy, int jz, simd::v4* r) __attribute__((always_inline)) {
+      const simd::v4 w = px * (m.phi[4 + jy] * m.phi[8 + jz]);
+      const int i = m.row[jy + 4 * jz];
+      if constexpr (Weight) r[0] = w;
+      for (int c = 0; c < C; ++c) r[W + c] = w * simd::load(f[c] + i);
+    };
+    switch (points_) {
+      case 2: treeSumFast<2, N>(row, out); break;
+      case 3: treeSumFast<3, N>(row, out); break;
+      default: treeSumFast<4, N>(row, out);
+    }
+    return;
   }
-}
-
-template <int C>
-void Stencils::canonicalSum(const double* slots, double* out) {
-  double acc[C][4] = {};
-  for (int k = 0; k < kSlots; ++k)
-    for (int c = 0; c < C; ++c) acc[c][k & 3] += slots[k * C + c];
-  for (int c = 0; c < C; ++c) out[c] = (acc[c][0] + acc[c][1]) + (acc[c][2] + acc[c][3]);
+  const std::size_t g = std::size_t(m.general) * kSlots;
+  treeSum<N>(
+      [&](int k, double* v) {
+        const int i = gIndex_[g + std::size_t(k)];
+        const double w = gWeight_[g + std::size_t(k)];
+        if constexpr (Weight) v[0] = i < 0 ? 0.0 : w;
+        for (int c = 0; c < C; ++c) v[W + c] = i < 0 ? 0.0 : w * f[c][i];
+      },
+      out);
 }
 
 inline void Stencils::velocity(int p, double* out) const {
   const Marker& m = markers_[p];
   const double* f[3] = {fieldPtr(FX), fieldPtr(FY), fieldPtr(FZ)};
   const double* r2 = fieldPtr(RINV2);
-  double acc[3][4] = {};
   if (m.general < 0) {
     const simd::v4 px = simd::load(m.phi.data());
-    simd::v4 vacc[3] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
-    forRows([&](int jy, int jz) {
+    auto row = [&](int jy, int jz, simd::v4* r) __attribute__((always_inline)) {
       const simd::v4 w = px * (m.phi[4 + jy] * m.phi[8 + jz]);
       const int i = m.row[jy + 4 * jz];
       const simd::v4 wr = w * simd::load(r2 + i);
-      for (int c = 0; c < 3; ++c) vacc[c] += wr * simd::load(f[c] + i);
-    });
-    for (int c = 0; c < 3; ++c)
-      for (int j = 0; j < 4; ++j) acc[c][j] = vacc[c][j];
-  } else {
-    const std::size_t g = std::size_t(m.general) * kSlots;
-    for (int k = 0; k < kSlots; ++k) {
-      const int i = gIndex_[g + k];
-      if (i < 0) continue;
-      const double wr = gWeight_[g + k] * r2[i];
-      for (int c = 0; c < 3; ++c) acc[c][k & 3] += wr * f[c][i];
+      for (int c = 0; c < 3; ++c) r[c] = wr * simd::load(f[c] + i);
+    };
+    switch (points_) {
+      case 2: treeSumFast<2, 3>(row, out); break;
+      case 3: treeSumFast<3, 3>(row, out); break;
+      default: treeSumFast<4, 3>(row, out);
+    }
+    return;
+  }
+  const std::size_t g = std::size_t(m.general) * kSlots;
+  treeSum<3>(
+      [&](int k, double* v) {
+        const int i = gIndex_[g + std::size_t(k)];
+        const double wr = i < 0 ? 0.0 : gWeight_[g + std::size_t(k)] * r2[i];
+        for (int c = 0; c < 3; ++c) v[c] = i < 0 ? 0.0 : wr * f[c][i];
+      },
+      out);
+}
+
+template <int N, class Leaf>
+void Stencils::splitPartsOf(int s, Leaf&& leaf, double* out) const {
+  const SplitTree& t = splitTree_[std::size_t(s)];
+  for (int jx = 0; jx < 4; ++jx) {
+    if (t.mine >> jx & 1u) {  // a whole x lane here: its Z
+      double Y[N][4];
+      for (int jz = 0; jz < 4; ++jz) {
+        double l[4][N];
+        for (int jy = 0; jy < 4; ++jy) leaf(jx + 4 * (jy + 4 * jz), l[jy]);
+        for (int n = 0; n < N; ++n) Y[n][jz] = pairs(l[0][n], l[1][n], l[2][n], l[3][n]);
+      }
+      for (int n = 0; n < N; ++n) out[jx * N + n] = pairs(Y[n][0], Y[n][1], Y[n][2], Y[n][3]);
+      continue;
+    }
+    if (!(t.mixed >> jx & 1u)) continue;  // another rank's lane, or none
+    for (int jz = 0; jz < 4; ++jz) {
+      const int bit = 4 + jx + 4 * jz, k0 = jx + 16 * jz;
+      if (!(t.mine >> bit & 1u) && !(t.mixed >> bit & 1u)) continue;
+      double l[4][N];
+      for (int jy = 0; jy < 4; ++jy) leaf(k0 + 4 * jy, l[jy]);
+      if (t.mine >> bit & 1u) {  // a whole (jx, jz) column here: its Y
+        for (int n = 0; n < N; ++n) out[k0 * N + n] = pairs(l[0][n], l[1][n], l[2][n], l[3][n]);
+        continue;
+      }
+      for (int jy = 0; jy < 4; ++jy)  // shared column: the slots themselves (others' are 0 here)
+        for (int n = 0; n < N; ++n) out[(k0 + 4 * jy) * N + n] = l[jy][n];
     }
   }
-  for (int c = 0; c < 3; ++c) out[c] = (acc[c][0] + acc[c][1]) + (acc[c][2] + acc[c][3]);
 }
 
 template <int C, bool Weight>
-void Stencils::sumPair(int p, int q, const std::array<Field, C>& fields, double* outP, double* outQ) {
+void Stencils::splitParts(int p, const std::array<Field, C>& fields, double* out) const {
   constexpr int W = Weight ? 1 : 0, N = C + W;
-  const Marker& a = markers_[p];
-  const Marker& b = markers_[q];
+  const Marker& m = markers_[p];
   const double* f[C];
   for (int c = 0; c < C; ++c) f[c] = fieldPtr(fields[c]);
-  const simd::v4 pa = simd::load(a.phi.data()), pb = simd::load(b.phi.data());
-  simd::v4 va[N], vb[N];
-  for (int c = 0; c < N; ++c) va[c] = vb[c] = simd::v4{0, 0, 0, 0};
-  forRows([&](int jy, int jz) {
-    const simd::v4 wa = pa * (a.phi[4 + jy] * a.phi[8 + jz]);
-    const simd::v4 wb = pb * (b.phi[4 + jy] * b.phi[8 + jz]);
-    const int ia = a.row[jy + 4 * jz], ib = b.row[jy + 4 * jz];
-    if constexpr (Weight) {
-      va[0] += wa;
-      vb[0] += wb;
-    }
-    for (int c = 0; c < C; ++c) {
-      va[W + c] += wa * simd::load(f[c] + ia);
-      vb[W + c] += wb * simd::load(f[c] + ib);
-    }
-  });
-  for (int c = 0; c < N; ++c) {
-    outP[c] = (va[c][0] + va[c][1]) + (va[c][2] + va[c][3]);
-    outQ[c] = (vb[c][0] + vb[c][1]) + (vb[c][2] + vb[c][3]);
-  }
+  const std::size_t g = std::size_t(m.general) * kSlots;
+  splitPartsOf<N>(
+      m.split,
+      [&](int k, double* v) {
+        const int i = gIndex_[g + std::size_t(k)];
+        const double w = gWeight_[g + std::size_t(k)];
+        if constexpr (Weight) v[0] = i < 0 ? 0.0 : w;
+        for (int c = 0; c < C; ++c) v[W + c] = i < 0 ? 0.0 : w * f[c][i];
+      },
+      out);
 }
 
-inline void Stencils::velocityPair(int p, int q, double* outP, double* outQ) const {
-  const Marker& a = markers_[p];
-  const Marker& b = markers_[q];
-  const double* f[3] = {fieldPtr(FX), fieldPtr(FY), fieldPtr(FZ)};
-  const double* r2 = fieldPtr(RINV2);
-  const simd::v4 pa = simd::load(a.phi.data()), pb = simd::load(b.phi.data());
-  simd::v4 va[3] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}}, vb[3] = {{0, 0, 0, 0}, {0, 0, 0, 0}, {0, 0, 0, 0}};
-  forRows([&](int jy, int jz) {
-    const simd::v4 wa = pa * (a.phi[4 + jy] * a.phi[8 + jz]);
-    const simd::v4 wb = pb * (b.phi[4 + jy] * b.phi[8 + jz]);
-    const int ia = a.row[jy + 4 * jz], ib = b.row[jy + 4 * jz];
-    const simd::v4 wra = wa * simd::load(r2 + ia), wrb = wb * simd::load(r2 + ib);
-    for (int c = 0; c < 3; ++c) {
-      va[c] += wra * simd::load(f[c] + ia);
-      vb[c] += wrb * simd::load(f[c] + ib);
-    }
-  });
-  for (int c = 0; c < 3; ++c) {
-    outP[c] = (va[c][0] + va[c][1]) + (va[c][2] + va[c][3]);
-    outQ[c] = (vb[c][0] + vb[c][1]) + (vb[c][2] + vb[c][3]);
-  }
-}
-
-inline void Stencils::velocitySlots(int p, double* out) const {
+inline void Stencils::velocityParts(int p, double* out) const {
   const Marker& m = markers_[p];
   const double* f[3] = {fieldPtr(FX), fieldPtr(FY), fieldPtr(FZ)};
   const double* r2 = fieldPtr(RINV2);
   const std::size_t g = std::size_t(m.general) * kSlots;
-  for (int k = 0; k < kSlots; ++k) {
-    const int i = gIndex_[g + k];
-    for (int c = 0; c < 3; ++c) out[k * 3 + c] = i < 0 ? 0.0 : (gWeight_[g + k] * r2[i]) * f[c][i];
+  splitPartsOf<3>(
+      m.split,
+      [&](int k, double* v) {
+        const int i = gIndex_[g + std::size_t(k)];
+        const double wr = i < 0 ? 0.0 : gWeight_[g + std::size_t(k)] * r2[i];
+        for (int c = 0; c < 3; ++c) v[c] = i < 0 ? 0.0 : wr * f[c][i];
+      },
+      out);
+}
+
+template <int N>
+void Stencils::splitSum(int s, const double* parts, double* out) const {
+  const SplitTree& t = splitTree_[std::size_t(s)];
+  double Z[N][4];
+  for (int jx = 0; jx < 4; ++jx) {
+    if (!(t.mixed >> jx & 1u)) {  // whole on one rank (or empty: 0)
+      for (int n = 0; n < N; ++n) Z[n][jx] = parts[jx * N + n];
+      continue;
+    }
+    double Y[N][4];
+    for (int jz = 0; jz < 4; ++jz) {
+      const int bit = 4 + jx + 4 * jz, k0 = jx + 16 * jz;
+      for (int n = 0; n < N; ++n)
+        Y[n][jz] = t.mixed >> bit & 1u ? pairs(parts[k0 * N + n], parts[(k0 + 4) * N + n], parts[(k0 + 8) * N + n],
+                                               parts[(k0 + 12) * N + n])
+                                       : parts[k0 * N + n];
+    }
+    for (int n = 0; n < N; ++n) Z[n][jx] = pairs(Y[n][0], Y[n][1], Y[n][2], Y[n][3]);
   }
+  for (int n = 0; n < N; ++n) out[n] = pairs(Z[n][0], Z[n][1], Z[n][2], Z[n][3]);
 }
 
 template <bool AllRows>

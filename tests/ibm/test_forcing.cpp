@@ -168,6 +168,58 @@ TEST(Forcing, OneAndTwoRanksBitwiseIdentical) {
   }
 }
 
+// A rank face across each axis in turn (two blocks along it, so the two
+// halves of the Morton curve meet there and at the periodic wrap): the
+// split markers' sums travel as the tree nodes one rank holds whole (x
+// face: the x lanes; z face: the (jx, jz) columns) or slot by slot (y
+// face), and each gives bitwise the forces of one rank.
+TEST(Forcing, RankFaceAcrossEachAxisBitwiseIdentical) {
+  for (int axis = 0; axis < 3; ++axis)
+    for (auto kernel : {ibm::KernelType::Peskin4, ibm::KernelType::Roma3}) {
+      SCOPED_TRACE("rank face normal to axis " + std::to_string(axis) + ", " + ibm::toString(kernel));
+      lbm::DomainSpec spec{{1, 1, 1}, 8, {true, true, true}};
+      spec.blocks[std::size_t(axis)] = 2;
+      // A quad along the axis (u) and the next one (v), tilted in the third (w).
+      const int b = (axis + 1) % 3, c = (axis + 2) % 3;
+      ibm::Surface s;
+      for (const auto& [u, v] : std::vector<std::pair<double, double>>{{4.3, 1.2}, {11.6, 1.2}, {11.6, 6.7}, {4.3, 6.7}}) {
+        std::array<double, 3> x{};
+        x[std::size_t(axis)] = u;
+        x[std::size_t(b)] = v;
+        x[std::size_t(c)] = 2.3 + 0.3 * u + 0.1 * v;
+        s.nodes.push_back(x);
+        s.velocities.push_back({0.004, -0.002, 0.003});
+      }
+      s.quads = {{0, 1, 2, 3}};
+      auto forces = [&](MPI_Comm comm, std::size_t& splitCount) {
+        lbm::Domain domain(spec, comm);
+        lbm::Fluid<L, double> fluid(domain, {}, channel());
+        initFlow(fluid);
+        ibm::Forcing<L, double> forcing(domain, {kernel, 3});
+        ibm::Markers markers(s, 0.7);
+        std::vector<std::array<double, 3>> out;
+        for (int t = 0; t < 2; ++t) {
+          fluid.clearForces();
+          forcing.apply(fluid, markers);
+          out.insert(out.end(), markers.force.begin(), markers.force.end());
+          fluid.step();
+        }
+        splitCount = forcing.stencils().splitMarkers().size();
+        return out;
+      };
+      std::size_t splitWorld = 0, splitSelf = 0;
+      const auto world = forces(MPI_COMM_WORLD, splitWorld);
+      const auto self = forces(MPI_COMM_SELF, splitSelf);
+      int ranks = 1;
+      MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+      if (ranks > 1) {
+        EXPECT_GT(splitWorld, 0u) << "no marker straddles the rank face";
+      }
+      ASSERT_EQ(world.size(), self.size());
+      EXPECT_EQ(0, std::memcmp(world.data(), self.data(), world.size() * sizeof(world[0])));
+    }
+}
+
 // OpenMP over markers and cells: each marker's sums run in one thread in a
 // fixed order, and each thread spreads into its own cells in marker order,
 // so thread counts agree (3 threads: range ends in other places; Roma 3:
