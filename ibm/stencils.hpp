@@ -412,16 +412,27 @@ void Stencils::sum(int p, const std::array<Field, C>& fields, double* out) const
   for (int c = 0; c < C; ++c) f[c] = fieldPtr(fields[c]);
   if (m.general < 0) {
     const simd::v4 px = simd::load(m.phi.data());
+    // The weight sum as a tree of its own: five sums at once spilled.
+    auto weight = [&](int jy, int jz, simd::v4* r) __attribute__((always_inline)) {
+      r[0] = px * (m.phi[4 + jy] * m.phi[8 + jz]);
+    };
     auto row = [&](int jy, int jz, simd::v4* r) __attribute__((always_inline)) {
       const simd::v4 w = px * (m.phi[4 + jy] * m.phi[8 + jz]);
       const int i = m.row[jy + 4 * jz];
-      if constexpr (Weight) r[0] = w;
-      for (int c = 0; c < C; ++c) r[W + c] = w * simd::load(f[c] + i);
+      for (int c = 0; c < C; ++c) r[c] = w * simd::load(f[c] + i);
     };
     switch (points_) {
-      case 2: treeSumFast<2, N>(row, out); break;
-      case 3: treeSumFast<3, N>(row, out); break;
-      default: treeSumFast<4, N>(row, out);
+      case 2:
+        if constexpr (Weight) treeSumFast<2, 1>(weight, out);
+        treeSumFast<2, C>(row, out + W);
+        break;
+      case 3:
+        if constexpr (Weight) treeSumFast<3, 1>(weight, out);
+        treeSumFast<3, C>(row, out + W);
+        break;
+      default:
+        if constexpr (Weight) treeSumFast<4, 1>(weight, out);
+        treeSumFast<4, C>(row, out + W);
     }
     return;
   }
