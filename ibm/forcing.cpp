@@ -373,9 +373,12 @@ void Forcing<L, Real>::interpolate(const std::array<Field, C>& fields, std::vect
   const auto& split = stencils_.splitMarkers();
   if (split.empty()) return;
   const std::size_t per = std::size_t(Stencils::kSlots) * N;
-  splitBuf_.assign(split.size() * per, 0.0);
+  // (Not zeroed as a whole: 2 MB a pass for the bench plate's 768 split
+  // markers; the parts set every position the sums read.)
+  splitBuf_.resize(split.size() * per);
   for (std::size_t i = 0; i < split.size(); ++i)
     if (stencils_.computes(split[i])) stencils_.splitParts<C, Weight>(split[i], fields, &splitBuf_[i * per]);
+    else std::fill_n(&splitBuf_[i * per], per, 0.0);  // (it may still send its solid cells' zeros)
   stencils_.exchangeSplitSlots(splitBuf_, N);
   for (std::size_t i = 0; i < split.size(); ++i)
     stencils_.splitSum<N>(int(i), &splitBuf_[i * per], &out[std::size_t(split[i]) * N]);
@@ -392,9 +395,12 @@ void Forcing<L, Real>::interpolateVelocity(std::vector<double>& out, MPI_Comm co
   const auto& split = stencils_.splitMarkers();
   if (split.empty()) return;
   const std::size_t per = std::size_t(Stencils::kSlots) * 3;
-  splitBuf_.assign(split.size() * per, 0.0);
+  // (Not zeroed as a whole: 2 MB a pass for the bench plate's 768 split
+  // markers; the parts set every position the sums read.)
+  splitBuf_.resize(split.size() * per);
   for (std::size_t i = 0; i < split.size(); ++i)
     if (stencils_.computes(split[i])) stencils_.velocityParts(split[i], &splitBuf_[i * per]);
+    else std::fill_n(&splitBuf_[i * per], per, 0.0);  // (it may still send its solid cells' zeros)
   stencils_.exchangeSplitSlots(splitBuf_, 3);
   for (std::size_t i = 0; i < split.size(); ++i)
     stencils_.splitSum<3>(int(i), &splitBuf_[i * per], &out[std::size_t(split[i]) * 3]);

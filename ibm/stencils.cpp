@@ -519,10 +519,14 @@ void Stencils::planSplitExchange() {
         positions.push_back({jx, lane});
         continue;
       }
-      if (lane == -1) continue;
+      if (lane == -1) {
+        t.empty |= 1u << jx;
+        continue;
+      }
       t.mixed |= 1u << jx;
       for (int jz = 0; jz < 4; ++jz) {
         const int c = column[std::size_t(jz)], bit = 4 + jx + 4 * jz, k0 = jx + 16 * jz;
+        if (c == -1) t.empty |= 1u << bit;
         if (c >= 0) {
           if (c == rank_) t.mine |= 1u << bit;
           positions.push_back({k0, c});

@@ -154,7 +154,8 @@ class Stencils {
   // sum of U{X,Y,Z}).
   void velocity(int p, double* out) const;
   // A split marker's part of those sums on this rank (64 x (Weight + C),
-  // slot-major, into a zeroed buffer): the tree's nodes whose slots are
+  // slot-major; the positions splitSum reads that no rank sends are set to
+  // 0, the rest of the buffer is left as it is): the tree's nodes whose slots are
   // all on this rank, summed here (an x lane's Z at slot jx, a column's Y
   // at its jy = 0 slot), and its own slots in columns it shares.
   // exchangeSplitSlots completes the buffer with the other ranks' parts,
@@ -285,9 +286,10 @@ class Stencils {
   void planSplitExchange();
   // Per split marker (position in split_): the tree's nodes whose slots
   // lie on more than one rank (bit jx: x lane jx; bit 4 + jx + 4 jz: the
-  // column (jx, jz)), and those whose slots all lie on this rank.
+  // column (jx, jz)), those whose slots all lie on this rank, and those of
+  // a shared lane (and the lane's own bit) with no slot in the domain.
   struct SplitTree {
-    std::uint32_t mixed = 0, mine = 0;
+    std::uint32_t mixed = 0, mine = 0, empty = 0;
   };
   std::vector<SplitTree> splitTree_;
   static double pairs(double a, double b, double c, double d);
@@ -490,9 +492,15 @@ void Stencils::splitPartsOf(int s, Leaf&& leaf, double* out) const {
       for (int n = 0; n < N; ++n) out[jx * N + n] = pairs(Y[n][0], Y[n][1], Y[n][2], Y[n][3]);
       continue;
     }
-    if (!(t.mixed >> jx & 1u)) continue;  // another rank's lane, or none
+    if (t.empty >> jx & 1u) {
+      for (int n = 0; n < N; ++n) out[jx * N + n] = 0.0;
+      continue;
+    }
+    if (!(t.mixed >> jx & 1u)) continue;  // another rank's lane
     for (int jz = 0; jz < 4; ++jz) {
       const int bit = 4 + jx + 4 * jz, k0 = jx + 16 * jz;
+      if (t.empty >> bit & 1u)
+        for (int n = 0; n < N; ++n) out[k0 * N + n] = 0.0;
       if (!(t.mine >> bit & 1u) && !(t.mixed >> bit & 1u)) continue;
       double l[4][N];
       for (int jy = 0; jy < 4; ++jy) leaf(k0 + 4 * jy, l[jy]);
