@@ -299,6 +299,11 @@ class Stencils {
   static void treeSumFast(RowFn&& row, double* out);
   template <int N, class Leaf>
   void splitPartsOf(int split, Leaf&& leaf, double* out) const;
+  // A general marker's slot values, the trees' leaves (+0 in empty slots):
+  // weight and weighted fields, or the velocity change (w / (2 rho)) F.
+  template <int C, bool Weight>
+  auto fieldLeaves(const Marker& m, const std::array<Field, C>& fields) const;
+  auto velocityLeaves(const Marker& m) const;
   template <bool AllRows>
   void spreadFast(const Marker& m, std::uint32_t rows, const std::array<double, 3>& dF, double scale);
   // A general marker's slots with compact index in [lo, hi).
@@ -407,6 +412,32 @@ void Stencils::treeSumFast(RowFn&& row, double* out) {
 }
 
 template <int C, bool Weight>
+auto Stencils::fieldLeaves(const Marker& m, const std::array<Field, C>& fields) const {
+  std::array<const double*, C> f;
+  for (int c = 0; c < C; ++c) f[c] = fieldPtr(fields[c]);
+  const std::size_t g = std::size_t(m.general) * kSlots;
+  return [this, f, g](int k, double* v) {
+    constexpr int W = Weight ? 1 : 0;
+    const int i = gIndex_[g + std::size_t(k)];
+    const double w = gWeight_[g + std::size_t(k)];
+    if constexpr (Weight) v[0] = i < 0 ? 0.0 : w;
+    for (int c = 0; c < C; ++c) v[W + c] = i < 0 ? 0.0 : w * f[std::size_t(c)][i];
+  };
+}
+
+inline auto Stencils::velocityLeaves(const Marker& m) const {
+  const double *fx = fieldPtr(FX), *fy = fieldPtr(FY), *fz = fieldPtr(FZ), *r2 = fieldPtr(RINV2);
+  const std::size_t g = std::size_t(m.general) * kSlots;
+  return [this, fx, fy, fz, r2, g](int k, double* v) {
+    const int i = gIndex_[g + std::size_t(k)];
+    const double wr = i < 0 ? 0.0 : gWeight_[g + std::size_t(k)] * r2[i];
+    v[0] = i < 0 ? 0.0 : wr * fx[i];
+    v[1] = i < 0 ? 0.0 : wr * fy[i];
+    v[2] = i < 0 ? 0.0 : wr * fz[i];
+  };
+}
+
+template <int C, bool Weight>
 void Stencils::sum(int p, const std::array<Field, C>& fields, double* out) const {
   constexpr int W = Weight ? 1 : 0, N = C + W;
   const Marker& m = markers_[p];
@@ -438,15 +469,7 @@ void Stencils::sum(int p, const std::array<Field, C>& fields, double* out) const
     }
     return;
   }
-  const std::size_t g = std::size_t(m.general) * kSlots;
-  treeSum<N>(
-      [&](int k, double* v) {
-        const int i = gIndex_[g + std::size_t(k)];
-        const double w = gWeight_[g + std::size_t(k)];
-        if constexpr (Weight) v[0] = i < 0 ? 0.0 : w;
-        for (int c = 0; c < C; ++c) v[W + c] = i < 0 ? 0.0 : w * f[c][i];
-      },
-      out);
+  treeSum<N>(fieldLeaves<C, Weight>(m, fields), out);
 }
 
 inline void Stencils::velocity(int p, double* out) const {
@@ -468,14 +491,7 @@ inline void Stencils::velocity(int p, double* out) const {
     }
     return;
   }
-  const std::size_t g = std::size_t(m.general) * kSlots;
-  treeSum<3>(
-      [&](int k, double* v) {
-        const int i = gIndex_[g + std::size_t(k)];
-        const double wr = i < 0 ? 0.0 : gWeight_[g + std::size_t(k)] * r2[i];
-        for (int c = 0; c < 3; ++c) v[c] = i < 0 ? 0.0 : wr * f[c][i];
-      },
-      out);
+  treeSum<3>(velocityLeaves(m), out);
 }
 
 template <int N, class Leaf>
@@ -516,35 +532,13 @@ void Stencils::splitPartsOf(int s, Leaf&& leaf, double* out) const {
 
 template <int C, bool Weight>
 void Stencils::splitParts(int p, const std::array<Field, C>& fields, double* out) const {
-  constexpr int W = Weight ? 1 : 0, N = C + W;
   const Marker& m = markers_[p];
-  const double* f[C];
-  for (int c = 0; c < C; ++c) f[c] = fieldPtr(fields[c]);
-  const std::size_t g = std::size_t(m.general) * kSlots;
-  splitPartsOf<N>(
-      m.split,
-      [&](int k, double* v) {
-        const int i = gIndex_[g + std::size_t(k)];
-        const double w = gWeight_[g + std::size_t(k)];
-        if constexpr (Weight) v[0] = i < 0 ? 0.0 : w;
-        for (int c = 0; c < C; ++c) v[W + c] = i < 0 ? 0.0 : w * f[c][i];
-      },
-      out);
+  splitPartsOf<C + (Weight ? 1 : 0)>(m.split, fieldLeaves<C, Weight>(m, fields), out);
 }
 
 inline void Stencils::velocityParts(int p, double* out) const {
   const Marker& m = markers_[p];
-  const double* f[3] = {fieldPtr(FX), fieldPtr(FY), fieldPtr(FZ)};
-  const double* r2 = fieldPtr(RINV2);
-  const std::size_t g = std::size_t(m.general) * kSlots;
-  splitPartsOf<3>(
-      m.split,
-      [&](int k, double* v) {
-        const int i = gIndex_[g + std::size_t(k)];
-        const double wr = i < 0 ? 0.0 : gWeight_[g + std::size_t(k)] * r2[i];
-        for (int c = 0; c < 3; ++c) v[c] = i < 0 ? 0.0 : wr * f[c][i];
-      },
-      out);
+  splitPartsOf<3>(m.split, velocityLeaves(m), out);
 }
 
 template <int N>
