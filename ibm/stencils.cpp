@@ -147,8 +147,14 @@ bool Stencils::build(const std::vector<std::array<double, 3>>& points, const std
   else if (points != lastPoints_) mode = 1;
   if (ranks > 1) MPI_Allreduce(MPI_IN_PLACE, &mode, 1, MPI_INT, MPI_MAX, domain_.comm());
   if (mode == 0) return false;
+  auto crossesBlockFace = [&](std::size_t p, int a) {
+    const long lo = i0_[p][std::size_t(a)], hi = lo + P - 1, bn = shape_.n;
+    auto blockOf = [bn](long c) { return c >= 0 ? c / bn : -((-c + bn - 1) / bn); };
+    return blockOf(lo) != blockOf(hi);
+  };
   auto weights = [&](std::size_t p) {
     Marker& m = markers_[p];
+    m.innerZ = crossesBlockFace(p, 1) && !crossesBlockFace(p, 2);
     for (int a = 0; a < 3; ++a)
       for (int j = 0; j < 4; ++j)
         m.phi[4 * a + j] = j < P ? kernel_(points[p][a] - 0.5 - double(i0_[p][a] + j)) : 0.0;
@@ -505,11 +511,13 @@ void Stencils::planSplitExchange() {
     SplitTree& t = splitTree_[i];
     // (position, rank holding it) of this marker's travelling values.
     std::vector<std::pair<int, int>> positions;
+    const bool innerZ = markers_[std::size_t(split_[i])].innerZ;
+    const int leafStep = innerZ ? 16 : 4, columnStep = innerZ ? 4 : 16;
     for (int jx = 0; jx < 4; ++jx) {
       int lane = -1;  // the lane's holder over its columns
       std::array<int, 4> column;
-      for (int jz = 0; jz < 4; ++jz) {
-        column[std::size_t(jz)] = holder(jx + 16 * jz, 4, 4);
+      for (int jz = 0; jz < 4; ++jz) {  // (jz: the column, as in treeSum)
+        column[std::size_t(jz)] = holder(jx + columnStep * jz, leafStep, 4);
         const int c = column[std::size_t(jz)];
         if (c == kMixed || (c >= 0 && lane >= 0 && c != lane)) lane = kMixed;
         else if (c >= 0 && lane != kMixed) lane = c;
@@ -525,7 +533,7 @@ void Stencils::planSplitExchange() {
       }
       t.mixed |= 1u << jx;
       for (int jz = 0; jz < 4; ++jz) {
-        const int c = column[std::size_t(jz)], bit = 4 + jx + 4 * jz, k0 = jx + 16 * jz;
+        const int c = column[std::size_t(jz)], bit = 4 + jx + 4 * jz, k0 = jx + columnStep * jz;
         if (c == -1) t.empty |= 1u << bit;
         if (c >= 0) {
           if (c == rank_) t.mine |= 1u << bit;
@@ -533,7 +541,8 @@ void Stencils::planSplitExchange() {
         } else if (c == kMixed) {
           t.mixed |= 1u << bit;
           for (int jy = 0; jy < 4; ++jy)
-            if (const int r = slotRank[std::size_t(k0 + 4 * jy)]; r >= 0) positions.push_back({k0 + 4 * jy, r});
+            if (const int r = slotRank[std::size_t(k0 + leafStep * jy)]; r >= 0)
+              positions.push_back({k0 + leafStep * jy, r});
         }
       }
     }

@@ -71,6 +71,10 @@ class Stencils {
     int general = -1;              // general: slot data at general * 64
     int owner = -1;                // rank that computes it (-1: no fluid anywhere)
     int split = -1;                // split: position among the split markers
+    // The tree's columns run along y, their leaves along z (else the other
+    // way): the box crosses a block face in y and none in z, so a rank face
+    // there cuts no column (geometry only: the same on every rank count).
+    bool innerZ = false;
   };
   struct Cell {
     int block;             // local block
@@ -294,9 +298,11 @@ class Stencils {
   std::vector<SplitTree> splitTree_;
   static double pairs(double a, double b, double c, double d);
   template <int N, class Leaf>
-  static void treeSum(Leaf&& leaf, double* out);
-  template <int Points, int N, class RowFn>
+  static void treeSum(Leaf&& leaf, double* out, bool innerZ);
+  template <int Points, int N, bool InnerZ, class RowFn>
   static void treeSumFast(RowFn&& row, double* out);
+  template <int N, class RowFn>
+  void treeSumFast(const Marker& m, RowFn&& row, double* out) const;
   template <int N, class Leaf>
   void splitPartsOf(int split, Leaf&& leaf, double* out) const;
   // A general marker's slot values, the trees' leaves (+0 in empty slots):
@@ -357,17 +363,19 @@ class Stencils {
 
 // The canonical tree over a stencil's 64 slot values v(k), k = jx + 4 (jy +
 // 4 jz): Y(jx, jz) = (v(jy 0) + v(1)) + (v(2) + v(3)), then Z(jx) the same
-// over jz of the Y, then (Z(0) + Z(1)) + (Z(2) + Z(3)).
+// over jz of the Y, then (Z(0) + Z(1)) + (Z(2) + Z(3)); with innerZ the
+// columns (jx, jy) instead, their leaves along jz.
 inline double Stencils::pairs(double a, double b, double c, double d) { return (a + b) + (c + d); }
 
 template <int N, class Leaf>
-void Stencils::treeSum(Leaf&& leaf, double* out) {
+void Stencils::treeSum(Leaf&& leaf, double* out, bool innerZ) {
+  const int leafStep = innerZ ? 16 : 4, columnStep = innerZ ? 4 : 16;
   double Z[N][4];
   for (int jx = 0; jx < 4; ++jx) {
     double Y[N][4];
-    for (int jz = 0; jz < 4; ++jz) {
+    for (int jz = 0; jz < 4; ++jz) {  // (jz: the column; jy: the leaf)
       double l[4][N];
-      for (int jy = 0; jy < 4; ++jy) leaf(jx + 4 * (jy + 4 * jz), l[jy]);
+      for (int jy = 0; jy < 4; ++jy) leaf(jx + leafStep * jy + columnStep * jz, l[jy]);
       for (int n = 0; n < N; ++n) Y[n][jz] = pairs(l[0][n], l[1][n], l[2][n], l[3][n]);
     }
     for (int n = 0; n < N; ++n) Z[n][jx] = pairs(Y[n][0], Y[n][1], Y[n][2], Y[n][3]);
@@ -375,14 +383,16 @@ void Stencils::treeSum(Leaf&& leaf, double* out) {
   for (int n = 0; n < N; ++n) out[n] = pairs(Z[n][0], Z[n][1], Z[n][2], Z[n][3]);
 }
 
-template <int Points, int N, class RowFn>
+template <int Points, int N, bool InnerZ, class RowFn>
 void Stencils::treeSumFast(RowFn&& row, double* out) {
   constexpr int P = Points;
   // One x row (jy, jz) is one 4-wide vector, its lanes the four jx: the
   // same tree as treeSum, the x level last. Rows beyond a narrow kernel's
   // P are +0, as a general marker's empty slots.
   const simd::v4 zero = {0, 0, 0, 0};
-  auto rowOr0 = [&](int jy, int jz, simd::v4* r) __attribute__((always_inline)) {
+  // Leaf l of column c: row (l, c), or (c, l) with InnerZ.
+  auto rowOr0 = [&](int l, int c, simd::v4* r) __attribute__((always_inline)) {
+    const int jy = InnerZ ? c : l, jz = InnerZ ? l : c;
     if (jy < P && jz < P) row(jy, jz, r);
     else
       for (int n = 0; n < N; ++n) r[n] = zero;
@@ -408,6 +418,19 @@ void Stencils::treeSumFast(RowFn&& row, double* out) {
   for (int n = 0; n < N; ++n) {
     const simd::v4 Z = A[n] + (B[n] + y[n]);
     out[n] = pairs(Z[0], Z[1], Z[2], Z[3]);
+  }
+}
+
+template <int N, class RowFn>
+void Stencils::treeSumFast(const Marker& m, RowFn&& row, double* out) const {
+  const int key = 2 * points_ + (m.innerZ ? 1 : 0);
+  switch (key) {
+    case 4: treeSumFast<2, N, false>(row, out); break;
+    case 5: treeSumFast<2, N, true>(row, out); break;
+    case 6: treeSumFast<3, N, false>(row, out); break;
+    case 7: treeSumFast<3, N, true>(row, out); break;
+    case 9: treeSumFast<4, N, true>(row, out); break;
+    default: treeSumFast<4, N, false>(row, out);
   }
 }
 
@@ -454,22 +477,11 @@ void Stencils::sum(int p, const std::array<Field, C>& fields, double* out) const
       const int i = m.row[jy + 4 * jz];
       for (int c = 0; c < C; ++c) r[c] = w * simd::load(f[c] + i);
     };
-    switch (points_) {
-      case 2:
-        if constexpr (Weight) treeSumFast<2, 1>(weight, out);
-        treeSumFast<2, C>(row, out + W);
-        break;
-      case 3:
-        if constexpr (Weight) treeSumFast<3, 1>(weight, out);
-        treeSumFast<3, C>(row, out + W);
-        break;
-      default:
-        if constexpr (Weight) treeSumFast<4, 1>(weight, out);
-        treeSumFast<4, C>(row, out + W);
-    }
+    if constexpr (Weight) treeSumFast<1>(m, weight, out);
+    treeSumFast<C>(m, row, out + W);
     return;
   }
-  treeSum<N>(fieldLeaves<C, Weight>(m, fields), out);
+  treeSum<N>(fieldLeaves<C, Weight>(m, fields), out, m.innerZ);
 }
 
 inline void Stencils::velocity(int p, double* out) const {
@@ -484,25 +496,23 @@ inline void Stencils::velocity(int p, double* out) const {
       const simd::v4 wr = w * simd::load(r2 + i);
       for (int c = 0; c < 3; ++c) r[c] = wr * simd::load(f[c] + i);
     };
-    switch (points_) {
-      case 2: treeSumFast<2, 3>(row, out); break;
-      case 3: treeSumFast<3, 3>(row, out); break;
-      default: treeSumFast<4, 3>(row, out);
-    }
+    treeSumFast<3>(m, row, out);
     return;
   }
-  treeSum<3>(velocityLeaves(m), out);
+  treeSum<3>(velocityLeaves(m), out, m.innerZ);
 }
 
 template <int N, class Leaf>
 void Stencils::splitPartsOf(int s, Leaf&& leaf, double* out) const {
   const SplitTree& t = splitTree_[std::size_t(s)];
+  const bool innerZ = markers_[std::size_t(split_[std::size_t(s)])].innerZ;
+  const int leafStep = innerZ ? 16 : 4, columnStep = innerZ ? 4 : 16;
   for (int jx = 0; jx < 4; ++jx) {
     if (t.mine >> jx & 1u) {  // a whole x lane here: its Z
       double Y[N][4];
-      for (int jz = 0; jz < 4; ++jz) {
+      for (int jz = 0; jz < 4; ++jz) {  // (as in treeSum: jz the column, jy the leaf)
         double l[4][N];
-        for (int jy = 0; jy < 4; ++jy) leaf(jx + 4 * (jy + 4 * jz), l[jy]);
+        for (int jy = 0; jy < 4; ++jy) leaf(jx + leafStep * jy + columnStep * jz, l[jy]);
         for (int n = 0; n < N; ++n) Y[n][jz] = pairs(l[0][n], l[1][n], l[2][n], l[3][n]);
       }
       for (int n = 0; n < N; ++n) out[jx * N + n] = pairs(Y[n][0], Y[n][1], Y[n][2], Y[n][3]);
@@ -514,18 +524,18 @@ void Stencils::splitPartsOf(int s, Leaf&& leaf, double* out) const {
     }
     if (!(t.mixed >> jx & 1u)) continue;  // another rank's lane
     for (int jz = 0; jz < 4; ++jz) {
-      const int bit = 4 + jx + 4 * jz, k0 = jx + 16 * jz;
+      const int bit = 4 + jx + 4 * jz, k0 = jx + columnStep * jz;
       if (t.empty >> bit & 1u)
         for (int n = 0; n < N; ++n) out[k0 * N + n] = 0.0;
       if (!(t.mine >> bit & 1u) && !(t.mixed >> bit & 1u)) continue;
       double l[4][N];
-      for (int jy = 0; jy < 4; ++jy) leaf(k0 + 4 * jy, l[jy]);
+      for (int jy = 0; jy < 4; ++jy) leaf(k0 + leafStep * jy, l[jy]);
       if (t.mine >> bit & 1u) {  // a whole (jx, jz) column here: its Y
         for (int n = 0; n < N; ++n) out[k0 * N + n] = pairs(l[0][n], l[1][n], l[2][n], l[3][n]);
         continue;
       }
       for (int jy = 0; jy < 4; ++jy)  // shared column: the slots themselves (others' are 0 here)
-        for (int n = 0; n < N; ++n) out[(k0 + 4 * jy) * N + n] = l[jy][n];
+        for (int n = 0; n < N; ++n) out[(k0 + leafStep * jy) * N + n] = l[jy][n];
     }
   }
 }
@@ -544,6 +554,8 @@ inline void Stencils::velocityParts(int p, double* out) const {
 template <int N>
 void Stencils::splitSum(int s, const double* parts, double* out) const {
   const SplitTree& t = splitTree_[std::size_t(s)];
+  const bool innerZ = markers_[std::size_t(split_[std::size_t(s)])].innerZ;
+  const int leafStep = innerZ ? 16 : 4, columnStep = innerZ ? 4 : 16;
   double Z[N][4];
   for (int jx = 0; jx < 4; ++jx) {
     if (!(t.mixed >> jx & 1u)) {  // whole on one rank (or empty: 0)
@@ -552,11 +564,12 @@ void Stencils::splitSum(int s, const double* parts, double* out) const {
     }
     double Y[N][4];
     for (int jz = 0; jz < 4; ++jz) {
-      const int bit = 4 + jx + 4 * jz, k0 = jx + 16 * jz;
+      const int bit = 4 + jx + 4 * jz, k0 = jx + columnStep * jz;
       for (int n = 0; n < N; ++n)
-        Y[n][jz] = t.mixed >> bit & 1u ? pairs(parts[k0 * N + n], parts[(k0 + 4) * N + n], parts[(k0 + 8) * N + n],
-                                               parts[(k0 + 12) * N + n])
-                                       : parts[k0 * N + n];
+        Y[n][jz] = t.mixed >> bit & 1u
+                       ? pairs(parts[k0 * N + n], parts[(k0 + leafStep) * N + n], parts[(k0 + 2 * leafStep) * N + n],
+                               parts[(k0 + 3 * leafStep) * N + n])
+                       : parts[k0 * N + n];
     }
     for (int n = 0; n < N; ++n) Z[n][jx] = pairs(Y[n][0], Y[n][1], Y[n][2], Y[n][3]);
   }

@@ -171,18 +171,21 @@ TEST(Forcing, OneAndTwoRanksBitwiseIdentical) {
 // A rank face across each axis in turn (two blocks along it, so the two
 // halves of the Morton curve meet there and at the periodic wrap): the
 // split markers' sums travel as the tree nodes one rank holds whole (x
-// face: the x lanes; z face: the (jx, jz) columns) or slot by slot (y
-// face), and each gives bitwise the forces of one rank.
+// face: the x lanes; y or z face: the columns along the other axis) or,
+// where a box also crosses the block face across the other axis (the
+// periodic one, the plate being tilted), slot by slot; each gives bitwise
+// the forces of one rank.
 TEST(Forcing, RankFaceAcrossEachAxisBitwiseIdentical) {
   for (int axis = 0; axis < 3; ++axis)
     for (auto kernel : {ibm::KernelType::Peskin4, ibm::KernelType::Roma3}) {
       SCOPED_TRACE("rank face normal to axis " + std::to_string(axis) + ", " + ibm::toString(kernel));
       lbm::DomainSpec spec{{1, 1, 1}, 8, {true, true, true}};
       spec.blocks[std::size_t(axis)] = 2;
-      // A quad along the axis (u) and the next one (v), tilted in the third (w).
+      // A quad along the axis (u) and the next one (v), tilted in the third
+      // (w), its edge at v < 0 across the periodic block face in v.
       const int b = (axis + 1) % 3, c = (axis + 2) % 3;
       ibm::Surface s;
-      for (const auto& [u, v] : std::vector<std::pair<double, double>>{{4.3, 1.2}, {11.6, 1.2}, {11.6, 6.7}, {4.3, 6.7}}) {
+      for (const auto& [u, v] : std::vector<std::pair<double, double>>{{4.3, -0.6}, {11.6, -0.6}, {11.6, 6.7}, {4.3, 6.7}}) {
         std::array<double, 3> x{};
         x[std::size_t(axis)] = u;
         x[std::size_t(b)] = v;
