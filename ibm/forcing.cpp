@@ -93,13 +93,18 @@ std::array<double, 3> eulerianSum(const Stencils& stencils) {
   return sum;
 }
 
-// dst[0, len) = src converted (a row of the write-back).
+// dst[0, len) = +0 + src converted (a row of the write-back onto a saved
+// copy of +0). The +0 matters in float: a tiny negative double converts
+// to -0, and the write-back of apply() stores +0 + -0 = +0 there.
 template <class Real>
 void copyRow(Real* dst, const double* src, int len) {
   int x = 0;
-  if constexpr (sizeof(Real) == sizeof(double))
+  if constexpr (sizeof(Real) == sizeof(double)) {  // a double IB force is never -0 (sums onto +0)
     for (; x + 4 <= len; x += 4) simd::store(dst + x, simd::load(src + x));
-  for (; x < len; ++x) dst[x] = Real(src[x]);
+    for (; x < len; ++x) dst[x] = src[x];
+  } else {
+    for (; x < len; ++x) dst[x] = Real(0) + Real(src[x]);
+  }
 }
 
 // Whether every value is +0 (all bits clear: adding it to a sum that is
@@ -378,10 +383,10 @@ void Forcing<L, Real>::interpolate(const std::array<Field, C>& fields, std::vect
   splitBuf_.resize(split.size() * per);
   for (std::size_t i = 0; i < split.size(); ++i)
     if (stencils_.computes(split[i])) stencils_.splitParts<C, Weight>(split[i], fields, &splitBuf_[i * per]);
-    else std::fill_n(&splitBuf_[i * per], per, 0.0);  // (it may still send its solid cells' zeros)
+    else if (stencils_.splitInBox(i)) std::fill_n(&splitBuf_[i * per], per, 0.0);  // (it sends its solid cells' zeros)
   stencils_.exchangeSplitSlots(splitBuf_, N);
-  for (std::size_t i = 0; i < split.size(); ++i)
-    stencils_.splitSum<N>(int(i), &splitBuf_[i * per], &out[std::size_t(split[i]) * N]);
+  for (std::size_t i = 0; i < split.size(); ++i)  // (only the ranks computing a marker use its sums)
+    if (stencils_.computes(split[i])) stencils_.splitSum<N>(int(i), &splitBuf_[i * per], &out[std::size_t(split[i]) * N]);
 }
 
 template <class L, class Real>
@@ -400,10 +405,10 @@ void Forcing<L, Real>::interpolateVelocity(std::vector<double>& out, MPI_Comm co
   splitBuf_.resize(split.size() * per);
   for (std::size_t i = 0; i < split.size(); ++i)
     if (stencils_.computes(split[i])) stencils_.velocityParts(split[i], &splitBuf_[i * per]);
-    else std::fill_n(&splitBuf_[i * per], per, 0.0);  // (it may still send its solid cells' zeros)
+    else if (stencils_.splitInBox(i)) std::fill_n(&splitBuf_[i * per], per, 0.0);  // (it sends its solid cells' zeros)
   stencils_.exchangeSplitSlots(splitBuf_, 3);
-  for (std::size_t i = 0; i < split.size(); ++i)
-    stencils_.splitSum<3>(int(i), &splitBuf_[i * per], &out[std::size_t(split[i]) * 3]);
+  for (std::size_t i = 0; i < split.size(); ++i)  // (only the ranks computing a marker use its sums)
+    if (stencils_.computes(split[i])) stencils_.splitSum<3>(int(i), &splitBuf_[i * per], &out[std::size_t(split[i]) * 3]);
 }
 
 template <class L, class Real>

@@ -547,7 +547,8 @@ void Stencils::planSplitExchange() {
       }
     }
     // Nothing of it on this rank: it neither sends nor needs its values.
-    if (std::find(boxRanks.begin(), boxRanks.end(), rank_) == boxRanks.end()) continue;
+    t.inBox = std::find(boxRanks.begin(), boxRanks.end(), rank_) != boxRanks.end();
+    if (!t.inBox) continue;
     std::sort(positions.begin(), positions.end());  // slot order on both sides
     for (const auto& [k, r] : positions) {
       const int flat = int(i) * kSlots + k;

@@ -26,8 +26,9 @@
 //    x lane, a column) and sends those sums, and its single slots in
 //    shared columns, to the other ranks of the box; each then finishes the
 //    same tree, so 1 and N ranks agree bitwise (a tree can be cut along any
-//    axis, where one chain per lane could not: a rank face across x or z
-//    sends 4 or 16 values per sum instead of the slots).
+//    axis, where one chain per lane could not: a rank face across x, y
+//    or z sends 4 or 16 values per sum instead of the slots; only a box
+//    at a y-z block edge sends single slots of the columns it cuts).
 // A marker is computed by one rank, its owner (the first rank met in slot
 // order), except split markers, which every rank holding part computes.
 #include "ibm/kernels/kernel.hpp"
@@ -120,12 +121,16 @@ class Stencils {
     return m.owner == rank_ || (m.split >= 0 && hasLocal_[p]);
   }
   const std::vector<int>& splitMarkers() const { return split_; }
-  // Completes a buffer of split markers' slot values (splitMarkers().size()
-  // x kSlots x width, slot-major; this rank's slots filled, the others
-  // zero) with the other ranks' slots, sent point to point by the ranks that
-  // hold them (each slot has one: the buffer is what a sum over ranks would
-  // give, with no global reduction over all split markers). Collective over
-  // the ranks that share split markers.
+  // Whether split marker splitMarkers()[i]'s box has a slot on this rank:
+  // only then does the rank take part in its exchange (every rank lists
+  // every split marker; on a cluster most lie far from a given rank).
+  bool splitInBox(std::size_t i) const { return splitTree_[i].inBox; }
+  // Completes a buffer of split markers' parts (splitMarkers().size() x
+  // kSlots x width, slot-major, as splitParts leaves them) with the values
+  // the other ranks of each box hold, sent point to point (each value has
+  // one holder: the buffer is what a sum over ranks would give, with no
+  // global reduction over all split markers). Collective over the ranks
+  // that share split markers.
   void exchangeSplitSlots(std::vector<double>& buf, int width) const;
   // Distinct local fluid cells touched by any stencil, block by block.
   const std::vector<Cell>& cells() const { return cells_; }
@@ -164,7 +169,8 @@ class Stencils {
   // at its jy = 0 slot), and its own slots in columns it shares.
   // exchangeSplitSlots completes the buffer with the other ranks' parts,
   // splitSum adds them up: the same tree, the same bits as on one rank,
-  // and only a few values travel when a rank face cuts the box in x or z.
+  // and only a few values travel when a rank face cuts the box in x, y or
+  // z alone (the tree's columns run along y unless innerZ).
   template <int C, bool Weight = false>
   void splitParts(int p, const std::array<Field, C>& fields, double* out) const;
   void velocityParts(int p, double* out) const;
@@ -276,8 +282,9 @@ class Stencils {
     bool hasLocal;
   };
   std::vector<GeneralRestencil> generalRestencil_;
-  // Per peer rank sharing split markers: the flat slot indices (split
-  // position x kSlots + slot) this rank sends it and those it receives,
+  // Per peer rank sharing split markers: the flat buffer positions (split
+  // position x kSlots + a lane's, column's or slot's place) this rank
+  // sends it and those it receives,
   // both in split and slot order (planned from the geometry after a build
   // or restencil, so both sides list the same slots).
   struct SplitPeer {
@@ -291,9 +298,12 @@ class Stencils {
   // Per split marker (position in split_): the tree's nodes whose slots
   // lie on more than one rank (bit jx: x lane jx; bit 4 + jx + 4 jz: the
   // column (jx, jz)), those whose slots all lie on this rank, and those of
-  // a shared lane (and the lane's own bit) with no slot in the domain.
+  // a shared lane (and the lane's own bit) with no slot in the domain;
+  // inBox: some slot of the box is on this rank (else the rank neither
+  // sends nor needs the marker's values).
   struct SplitTree {
     std::uint32_t mixed = 0, mine = 0, empty = 0;
+    bool inBox = true;
   };
   std::vector<SplitTree> splitTree_;
   static double pairs(double a, double b, double c, double d);

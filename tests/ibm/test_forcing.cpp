@@ -223,6 +223,83 @@ TEST(Forcing, RankFaceAcrossEachAxisBitwiseIdentical) {
     }
 }
 
+// Split markers beside walls and solid cells, through the coupled runs'
+// deferred path: a y rank face (blocks along y on two ranks) cut by boxes
+// that reach beyond the wall z = 0 (empty columns of a shared lane) and
+// boxes whose cells on one rank are all solid (a slab of wall cells at
+// y = 8 above z = 3: that rank sends zeros and computes nothing), markers
+// at rest, moving within their cells and entering new ones; marker forces
+// and cell forces bitwise those of one rank.
+TEST(Forcing, SplitBesideWallsAndSolidsBitwiseIdentical) {
+  const lbm::DomainSpec spec{{1, 2, 1}, 8, {true, true, false}};
+  const lbm::Geometry slab{[](const std::array<long, 3>& c) {
+                             return c[1] == 8 && c[2] >= 3 ? lbm::CellType::Wall : lbm::CellType::Fluid;
+                           },
+                           {},
+                           false,
+                           {}};
+  // In x-y, across both rank faces (y = 8 and the periodic y = 0), rising
+  // in z from 1.2 (boxes past the wall) to 5.4 (boxes in z 3..6 only).
+  ibm::Surface s;
+  for (const auto& [x, y] : std::vector<std::pair<double, double>>{{1.3, -0.6}, {6.6, -0.6}, {6.6, 14.4}, {1.3, 14.4}}) {
+    s.nodes.push_back({x, y, 1.2 + 0.8 * (x - 1.3)});
+    s.velocities.push_back({0.004, -0.002, 0.003});
+  }
+  s.quads = {{0, 1, 2, 3}};
+  for (auto kernel : {ibm::KernelType::Peskin4, ibm::KernelType::Roma3}) {
+    SCOPED_TRACE(ibm::toString(kernel));
+    struct Run {
+      std::vector<std::array<double, 3>> markerForce;
+      std::map<std::pair<int, long>, std::array<double, 3>> cellForce;
+      long solidOnly = 0;  // split markers this rank shares but does not compute
+    };
+    auto history = [&](MPI_Comm comm) {
+      lbm::Domain domain(spec, comm);
+      lbm::Fluid<L, double> fluid(domain, {}, slab);
+      initFlow(fluid);
+      ibm::Forcing<L, double> forcing(domain, {kernel, 3});
+      ibm::Markers markers(s, 0.7);
+      Run r;
+      fluid.clearForces();
+      for (int t = 0; t < 6; ++t) {
+        if (t == 2 || t == 3)
+          for (auto& x : markers.position) x[1] += 1e-6;
+        if (t == 4)
+          for (auto& x : markers.position) x[1] += 0.6;
+        forcing.reapplyDeferred(fluid, markers);
+        r.markerForce.insert(r.markerForce.end(), markers.force.begin(), markers.force.end());
+        const auto& st = forcing.stencils();
+        for (std::size_t i = 0; i < st.splitMarkers().size(); ++i)
+          if (st.splitInBox(i) && !st.computes(st.splitMarkers()[i])) ++r.solidOnly;
+        fluid.step(forcing.stepHooks(fluid));
+      }
+      forcing.flush(fluid);
+      for (std::size_t lb = 0; lb < fluid.blocks().size(); ++lb) {
+        const double* F = fluid.force(int(lb));
+        const std::size_t cells = fluid.shape().cells;
+        for (std::size_t i = 0; i < cells; ++i)
+          r.cellForce[{fluid.blocks()[lb].globalId, long(i)}] = {F[i], F[cells + i], F[2 * cells + i]};
+      }
+      return r;
+    };
+    const Run world = history(MPI_COMM_WORLD), self = history(MPI_COMM_SELF);
+    int ranks = 1;
+    MPI_Comm_size(MPI_COMM_WORLD, &ranks);
+    long solidOnly = world.solidOnly;
+    MPI_Allreduce(MPI_IN_PLACE, &solidOnly, 1, MPI_LONG, MPI_SUM, MPI_COMM_WORLD);
+    if (ranks == 2) {
+      EXPECT_GT(solidOnly, 0) << "no rank holds only solid cells of a split marker's box";
+    }
+    ASSERT_EQ(world.markerForce.size(), self.markerForce.size());
+    EXPECT_EQ(0, std::memcmp(world.markerForce.data(), self.markerForce.data(),
+                             world.markerForce.size() * sizeof(world.markerForce[0])));
+    long differ = 0;
+    for (const auto& [key, f] : world.cellForce)
+      if (std::memcmp(f.data(), self.cellForce.at(key).data(), sizeof(f)) != 0) ++differ;
+    EXPECT_EQ(differ, 0) << "cells whose force differs from one rank's";
+  }
+}
+
 // OpenMP over markers and cells: each marker's sums run in one thread in a
 // fixed order, and each thread spreads into its own cells in marker order,
 // so thread counts agree (3 threads: range ends in other places; Roma 3:
