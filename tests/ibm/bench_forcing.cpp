@@ -71,6 +71,7 @@ TEST(Bench, ForcingAgainstFluidStep) {
   ibm::Markers markers(ibm::plateX(48.3, 0, 96, 0, 96), 1.0);  // 9216 markers
   ibm::Markers twice(ibm::plateX(48.3, 0, 96, 0, 96), 0.5);    // 4 times as many
   const int reps = std::getenv("IBM_BENCH_REPS") ? std::atoi(std::getenv("IBM_BENCH_REPS")) : 6;
+  ASSERT_GE(reps, 1) << "IBM_BENCH_REPS must be >= 1";
   // Force arrays on the plate's blocks exist in both step timings, so the
   // "fluid step" includes the forced kernel there; the last line of the
   // report compares with the same fluid without force arrays instead.
@@ -84,7 +85,9 @@ TEST(Bench, ForcingAgainstFluidStep) {
   // (the threads sweeping planes call them at once), the largest: what the
   // hooks add to the step's wall time.
   double inHook = 0;
-  std::vector<double> inHookOf(static_cast<std::size_t>(omp_get_max_threads()));
+  // (One cache line per thread: the threads add to theirs at once.)
+  constexpr std::size_t kLine = 8;
+  std::vector<double> inHookOf(kLine * static_cast<std::size_t>(omp_get_max_threads()));
   auto hookedStep = [&] {
     auto hooks = forcing.stepHooks(fluid);
     std::fill(inHookOf.begin(), inHookOf.end(), 0.0);
@@ -95,7 +98,7 @@ TEST(Bench, ForcingAgainstFluidStep) {
         clock_gettime(CLOCK_MONOTONIC, &a);
         hook(lb, z);
         clock_gettime(CLOCK_MONOTONIC, &b);
-        inHookOf[std::size_t(omp_get_thread_num())] += double(b.tv_sec - a.tv_sec) + 1e-9 * double(b.tv_nsec - a.tv_nsec);
+        inHookOf[kLine * std::size_t(omp_get_thread_num())] += double(b.tv_sec - a.tv_sec) + 1e-9 * double(b.tv_nsec - a.tv_nsec);
       };
     };
     hooks.beforePlane = timed(hooks.beforePlane);
