@@ -460,8 +460,14 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
   scale_.resize(np);
   rhoM_.resize(np);
   uM_.resize(np);
-  // Per marker, gathered from its owner at the end: force (3), slip before, slip after.
-  gather_.assign(std::size_t(np) * 5, 0.0);
+  // Gathered from the owners at the end: per marker its force (3) and,
+  // when measured, the slip after; then per rank its largest slip before
+  // (a max needs no per-marker value: 3 or 4 doubles a marker instead of 5,
+  // on a cluster a few MB a step less, in the one collective).
+  const bool slipAfter = measureSlip_;
+  const int width = slipAfter ? 4 : 3;
+  gather_.assign(std::size_t(np) * std::size_t(width) + std::size_t(ranks), 0.0);
+  double slipBefore = 0;
   force_.assign(np, {0, 0, 0});
   dF_.resize(np);
   const bool freeSlip = params_.tangential == Tangential::FreeSlip;
@@ -500,7 +506,7 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
            stencils_.computes(p + 3);
   };
   int bad = np;  // the first marker with no fluid in its support
-#pragma omp parallel for schedule(static) reduction(min : bad)
+#pragma omp parallel for schedule(static) reduction(min : bad) reduction(max : slipBefore)
   for (int g = 0; g < groups; ++g) {
     const int p0 = 4 * g, p1 = std::min(np, p0 + 4);
     for (int p = p0; p < p1; ++p)
@@ -530,7 +536,7 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
     }
     for (int p = p0; p < p1; ++p) {
       if (!stencils_.computes(p)) continue;
-      gather_[std::size_t(p) * 5 + 3] = slip(p);
+      slipBefore = std::max(slipBefore, slip(p));
       if (threads > 1) dF_[p] = change(p);  // one thread: computed as it is spread
     }
   }
@@ -581,13 +587,12 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
   }
   // The slip left after the k iterations takes one more velocity pass; it
   // serves only the report, so it is skipped when not asked for.
-  const bool slipAfter = measureSlip_;
   if (slipAfter) interpolateVelocity(result_, comm);
 #pragma omp parallel for schedule(static)
   for (int p = 0; p < np; ++p) {
-    double* g = &gather_[std::size_t(p) * 5];
+    double* g = &gather_[std::size_t(p) * std::size_t(width)];
     if (stencils_.marker(p).owner != rank) {  // non-owners of split markers send zeros
-      std::fill_n(g, 5, 0.0);
+      std::fill_n(g, width, 0.0);
       continue;
     }
     g[0] = force_[p][0];
@@ -595,8 +600,9 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
     g[2] = force_[p][2];
     if (!slipAfter) continue;
     for (int d = 0; d < 3; ++d) uM_[p][d] = (first_[std::size_t(p) * 5 + 2 + d] + result_[std::size_t(p) * 3 + d]) / W_[p];
-    g[4] = slip(p);
+    g[3] = slip(p);
   }
+  gather_[std::size_t(np) * std::size_t(width) + std::size_t(rank)] = slipBefore;
   if (ranks > 1) MPI_Allreduce(MPI_IN_PLACE, gather_.data(), int(gather_.size()), MPI_DOUBLE, MPI_SUM, comm);
 
   // The report's sums in chunks of markers, each summed in marker order,
@@ -605,26 +611,28 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
   markers.force.resize(np);
   constexpr int kChunk = 256;
   const int chunks = (np + kChunk - 1) / kChunk;
-  std::vector<std::array<double, 6>> part(static_cast<std::size_t>(chunks));  // slip before (max), after (max), sum2, force
+  std::vector<std::array<double, 5>> part(static_cast<std::size_t>(chunks));  // slip after (max), sum2, force
 #pragma omp parallel for schedule(static)
   for (int c = 0; c < chunks; ++c) {
-    std::array<double, 6> a{0, 0, 0, 0, 0, 0};
+    std::array<double, 5> a{0, 0, 0, 0, 0};
     for (int p = c * kChunk; p < std::min(np, (c + 1) * kChunk); ++p) {
-      const double* g = &gather_[std::size_t(p) * 5];
+      const double* g = &gather_[std::size_t(p) * std::size_t(width)];
       markers.force[p] = {g[0], g[1], g[2]};
-      a[0] = std::max(a[0], g[3]);
-      a[1] = std::max(a[1], g[4]);
-      a[2] += g[4] * g[4];
-      for (int d = 0; d < 3; ++d) a[3 + d] += g[d] * markers.area[p];
+      if (slipAfter) {
+        a[0] = std::max(a[0], g[3]);
+        a[1] += g[3] * g[3];
+      }
+      for (int d = 0; d < 3; ++d) a[2 + d] += g[d] * markers.area[p];
     }
     part[std::size_t(c)] = a;
   }
+  for (int r = 0; r < ranks; ++r)
+    rep.slipBefore = std::max(rep.slipBefore, gather_[std::size_t(np) * std::size_t(width) + std::size_t(r)]);
   double sum2 = 0;
   for (const auto& a : part) {
-    rep.slipBefore = std::max(rep.slipBefore, a[0]);
-    rep.slipMax = std::max(rep.slipMax, a[1]);
-    sum2 += a[2];
-    for (int d = 0; d < 3; ++d) rep.lagrangianForce[d] += a[3 + d];
+    rep.slipMax = std::max(rep.slipMax, a[0]);
+    sum2 += a[1];
+    for (int d = 0; d < 3; ++d) rep.lagrangianForce[d] += a[2 + d];
   }
   rep.slipRms = np > 0 ? std::sqrt(sum2 / np) : 0;
   if (!slipAfter) rep.slipMax = rep.slipRms = std::numeric_limits<double>::quiet_NaN();

@@ -158,7 +158,12 @@ TEST(Forcing, OneAndTwoRanksBitwiseIdentical) {
   ASSERT_EQ(world.markerForce.size(), self.markerForce.size());
   EXPECT_EQ(0, std::memcmp(world.markerForce.data(), self.markerForce.data(),
                            world.markerForce.size() * sizeof(world.markerForce[0])));
+  // The report too (the slip before travels as one maximum per rank).
   EXPECT_EQ(0, std::memcmp(&world.report.slipMax, &self.report.slipMax, sizeof(double)));
+  EXPECT_EQ(0, std::memcmp(&world.report.slipRms, &self.report.slipRms, sizeof(double)));
+  EXPECT_EQ(0, std::memcmp(&world.report.slipBefore, &self.report.slipBefore, sizeof(double)));
+  EXPECT_GT(world.report.slipBefore, world.report.slipMax);
+  EXPECT_EQ(0, std::memcmp(world.report.lagrangianForce.data(), self.report.lagrangianForce.data(), 3 * sizeof(double)));
   // Every cell force this rank owns in the distributed run matches the
   // single-rank run exactly.
   for (const auto& [key, f] : world.cellForce) {
