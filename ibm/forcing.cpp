@@ -462,8 +462,8 @@ ForcingReport Forcing<L, Real>::forceBuilt(lbm::Fluid<L, Real>& fluid, Markers& 
   uM_.resize(np);
   // Gathered from the owners at the end: per marker its force (3) and,
   // when measured, the slip after; then per rank its largest slip before
-  // (a max needs no per-marker value: 3 or 4 doubles a marker instead of 5,
-  // on a cluster a few MB a step less, in the one collective).
+  // (a max needs no per-marker value: 3 or 4 doubles a marker instead of 5
+  // in the one collective, 1.6 MB a step less for 1e5 markers).
   const bool slipAfter = measureSlip_;
   const int width = slipAfter ? 4 : 3;
   gather_.assign(std::size_t(np) * std::size_t(width) + std::size_t(ranks), 0.0);
