@@ -230,7 +230,7 @@ TEST(Forcing, RankFaceAcrossEachAxisBitwiseIdentical) {
 
 // Split markers beside walls and solid cells, through the coupled runs'
 // deferred path: a y rank face (blocks along y on two ranks) cut by boxes
-// that reach beyond the wall z = 0 (empty columns of a shared lane) and
+// that reach beyond the wall z = 0 (slots outside the domain) and
 // boxes whose cells on one rank are all solid (a slab of wall cells at
 // y = 8 above z = 3: that rank sends zeros and computes nothing), markers
 // at rest, moving within their cells and entering new ones; marker forces
